@@ -1,0 +1,11 @@
+// The subcommands of `aprl`, one file each; every file only parses options and calls the library.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace aprl {
+
+// Each adds one subcommand (with its options and callback) to the `aprl` application.
+void AddShowConfigCommand(CLI::App& app);
+
+}  // namespace aprl

@@ -1,0 +1,24 @@
+// The --config and --set options shared by every subcommand that reads a config.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "aprl/train/config.h"
+
+namespace aprl {
+
+struct ConfigOptions {
+  std::string path;                    // empty: configs/aprl.toml of the source tree
+  std::vector<std::string> overrides;  // "section.key=value", applied in order after the file
+};
+
+// Adds --config FILE and the repeatable --set section.key=value to `command`.
+void AddConfigOptions(CLI::App* command, ConfigOptions* options);
+
+// The config the options describe; throws InputError on any bad key or value.
+Config LoadConfig(const ConfigOptions& options);
+
+}  // namespace aprl

@@ -1,0 +1,160 @@
+#include "aprl/train/config.h"
+
+#include <cmath>
+#include <limits>
+
+#include "aprl/core/error.h"
+
+namespace aprl {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void AddRunKeys(ConfigSchema& s, RunSettings& c) {
+  s.AddInt("run.seed", &c.seed, 0, std::numeric_limits<int>::max(), "seed of every random generator");
+}
+
+void AddRobotKeys(ConfigSchema& s, RobotSettings& c) {
+  s.AddDouble("robot.kp", &c.kp, 0.0, 200.0, "PD position gain, N·m/rad");
+  s.AddDouble("robot.kd", &c.kd, 0.0, 20.0, "PD velocity gain, N·m·s/rad");
+  s.AddDouble("robot.power_protect_factor", &c.power_protect_factor, 0.05, 1.0,
+              "torque limit as a fraction of the actuator limit");
+  s.AddDoubleArray3("robot.actuator_torque_limit", &c.actuator_torque_limit, 0.1, 100.0,
+                    "actuator torque limits of hip, thigh, calf, N·m");
+  s.AddDouble("robot.control_dt", &c.control_dt, 0.005, 1.0, "control period, s");
+  s.AddDouble("robot.interpolation_fraction", &c.interpolation_fraction, 0.01, 100.0,
+              "share of the set-point change reached at the end of a control period");
+}
+
+void AddSimKeys(ConfigSchema& s, SimSettings& c) {
+  s.AddString("sim.scene", &c.scene, {}, "MJCF scene file");
+  s.AddDouble("sim.physics_dt", &c.physics_dt, 1e-4, 0.05, "MuJoCo time step, s");
+  s.AddDouble("sim.sensor_latency", &c.sensor_latency, 0.0, 0.5, "age of every sensor reading, s");
+  s.AddDouble("sim.push_force_fraction", &c.push_force_fraction, 0.0, 1.0,
+              "random horizontal push as a fraction of body weight; 0 = off");
+  s.AddInt("sim.push_interval_steps", &c.push_interval_steps, 1, 1000000,
+           "control steps between new push directions");
+}
+
+void AddTaskKeys(ConfigSchema& s, TaskSettings& c) {
+  s.AddDouble("task.action_range", &c.action_range, 0.01, 1.0,
+              "share of the joint range around the nominal pose that actions reach");
+  s.AddDouble("task.filter_cutoff_hz", &c.filter_cutoff_hz, 0.0, 1000.0,
+              "low-pass cut-off of the joint targets, Hz; 0 = no filter");
+  s.AddDouble("task.velocity_noise_std", &c.velocity_noise_std, 0.0, 10.0,
+              "Gaussian noise on the observed body velocity, m/s");
+  s.AddDouble("task.max_abs_roll_deg", &c.max_abs_roll_deg, 1.0, 180.0, "fall when |roll| exceeds this");
+  s.AddDouble("task.min_pitch_deg", &c.min_pitch_deg, -180.0, -1.0, "fall when pitch is below this");
+  s.AddDouble("task.max_pitch_deg", &c.max_pitch_deg, 1.0, 180.0, "fall when pitch is above this");
+  s.AddInt("task.max_episode_steps", &c.max_episode_steps, 0, std::numeric_limits<int>::max(),
+           "truncate episodes after this many steps; 0 = never");
+}
+
+void AddRewardKeys(ConfigSchema& s, RewardSettings& c) {
+  s.AddDouble("reward.target_velocity", &c.target_velocity, 0.0, 10.0, "forward speed of full reward, m/s");
+  s.AddDouble("reward.velocity_weight", &c.velocity_weight, 0.0, 1000.0, "velocity × upright term");
+  s.AddDouble("reward.pose_weight", &c.pose_weight, 0.0, 1000.0, "pose term");
+  s.AddDouble("reward.smooth_torque_weight", &c.smooth_torque_weight, 0.0, 10.0, "torque change term");
+  s.AddDouble("reward.roll_rate_weight", &c.roll_rate_weight, 0.0, 100.0, "roll rate term");
+  s.AddDouble("reward.pitch_rate_weight", &c.pitch_rate_weight, 0.0, 100.0, "pitch rate term");
+  s.AddDouble("reward.yaw_change_weight", &c.yaw_change_weight, 0.0, 100.0, "heading-keeping term");
+}
+
+void AddAgentKeys(ConfigSchema& s, AgentSettings& c) {
+  s.AddInt("agent.utd", &c.utd, 1, 1000, "critic updates per environment step");
+  s.AddInt("agent.batch_size", &c.batch_size, 1, 65536, "transitions per gradient step");
+  s.AddIntList("agent.actor_hidden", &c.actor_hidden, 1, 4096, "actor layer widths");
+  s.AddIntList("agent.critic_hidden", &c.critic_hidden, 1, 4096, "critic layer widths");
+  s.AddIntList("agent.dynamics_hidden", &c.dynamics_hidden, 1, 4096, "dynamics model layer widths");
+  s.AddDouble("agent.actor_lr", &c.actor_lr, 0.0, 1.0, "actor learning rate");
+  s.AddDouble("agent.critic_lr", &c.critic_lr, 0.0, 1.0, "critic learning rate");
+  s.AddDouble("agent.temperature_lr", &c.temperature_lr, 0.0, 1.0, "temperature learning rate");
+  s.AddDouble("agent.dynamics_lr", &c.dynamics_lr, 0.0, 1.0, "dynamics model learning rate");
+  s.AddDouble("agent.discount", &c.discount, 0.0, 1.0, "discount factor γ");
+  s.AddDouble("agent.tau", &c.tau, 0.0, 1.0, "Polyak factor of the target critics");
+  s.AddDouble("agent.init_temperature", &c.init_temperature, 1e-8, 100.0, "initial temperature α");
+  s.AddDouble("agent.target_entropy", &c.target_entropy, -1000.0, 1000.0, "target policy entropy");
+  s.AddDouble("agent.critic_dropout", &c.critic_dropout, 0.0, 0.9, "critic dropout rate");
+  s.AddBool("agent.critic_layer_norm", &c.critic_layer_norm, "LayerNorm in the critics");
+  s.AddDouble("agent.critic_grad_clip", &c.critic_grad_clip, 0.0, kInf, "critic global-norm clip; 0 = none");
+  s.AddInt("agent.replay_capacity", &c.replay_capacity, 1, 100000000, "replay buffer capacity, transitions");
+}
+
+}  // namespace
+
+ConfigSchema BuildSchema(Config& config) {
+  ConfigSchema schema;
+  AddRunKeys(schema, config.run);
+  AddRobotKeys(schema, config.robot);
+  AddSimKeys(schema, config.sim);
+  AddTaskKeys(schema, config.task);
+  AddRewardKeys(schema, config.reward);
+  AddAgentKeys(schema, config.agent);
+  return schema;
+}
+
+Config LoadConfig(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  Config config;
+  const ConfigSchema schema = BuildSchema(config);
+  if (!path.empty()) {
+    if (!std::filesystem::is_regular_file(path)) {
+      throw InputError("config file " + path.string() + " does not exist (pass --config with a TOML file, "
+                       "for example configs/aprl.toml)");
+    }
+    toml::table document;
+    try {
+      document = toml::parse_file(path.string());
+    } catch (const toml::parse_error& e) {
+      throw InputError("config file " + path.string() + " line " + std::to_string(e.source().begin.line) +
+                       ": " + std::string(e.description()));
+    }
+    schema.Apply(document, path.string());
+  }
+  for (const std::string& item : overrides) {
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError("--set " + item + ": expected section.key=value, for example --set agent.utd=10");
+    }
+    const std::string key = item.substr(0, eq);
+    const std::string text = item.substr(eq + 1);
+    // The value is read as TOML; text that is not a TOML value is taken as a string (paths, names).
+    toml::table parsed;
+    try {
+      parsed = toml::parse("v = " + text);
+    } catch (const toml::parse_error&) {
+      parsed = toml::table{{"v", text}};
+    }
+    schema.Set(key, *parsed.get("v"), "--set " + item);
+  }
+  ValidateConfig(config);
+  return config;
+}
+
+void ValidateConfig(const Config& config) {
+  const double substeps = config.robot.control_dt / config.sim.physics_dt;
+  if (std::abs(substeps - std::round(substeps)) > 1e-6) {
+    throw InputError("robot.control_dt = " + std::to_string(config.robot.control_dt) +
+                     " is not a multiple of sim.physics_dt = " + std::to_string(config.sim.physics_dt) +
+                     "; choose values whose ratio is a whole number (defaults 0.05 and 0.002)");
+  }
+  if (config.task.filter_cutoff_hz >= 0.5 / config.robot.control_dt) {
+    throw InputError("task.filter_cutoff_hz = " + std::to_string(config.task.filter_cutoff_hz) +
+                     " must be below the Nyquist frequency 1 / (2 robot.control_dt) = " +
+                     std::to_string(0.5 / config.robot.control_dt) + " Hz; 0 turns the filter off");
+  }
+}
+
+std::string ConfigToToml(const Config& config) {
+  Config copy = config;
+  return BuildSchema(copy).ToToml();
+}
+
+std::filesystem::path DefaultConfigPath() { return std::filesystem::path(APRL_SOURCE_DIR) / "configs/aprl.toml"; }
+
+std::filesystem::path ResolveDataPath(const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || std::filesystem::exists(p)) return p;
+  return std::filesystem::path(APRL_SOURCE_DIR) / p;
+}
+
+}  // namespace aprl

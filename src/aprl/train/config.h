@@ -1,0 +1,51 @@
+// The whole configuration of a run: every module's settings, loaded from TOML with --set overrides.
+// A run folder keeps the resolved config as config.toml, which loads back to the identical Config.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "aprl/agent/agent_settings.h"
+#include "aprl/robot/robot.h"
+#include "aprl/robot/sim_settings.h"
+#include "aprl/task/task_settings.h"
+#include "aprl/train/config_schema.h"
+
+namespace aprl {
+
+struct RunSettings {
+  int seed = 0;  // every generator of the run is derived from it
+};
+
+struct Config {
+  RunSettings run;
+  RobotSettings robot;
+  SimSettings sim;
+  TaskSettings task;
+  RewardSettings reward;
+  AgentSettings agent;
+};
+
+// The key table bound to `config`'s fields (the schema holds pointers into it).
+ConfigSchema BuildSchema(Config& config);
+
+// Built-in defaults, then the file at `path` (if not empty), then each "section.key=value" override.
+// Throws InputError naming the file or override, the key and the allowed values.
+Config LoadConfig(const std::filesystem::path& path, const std::vector<std::string>& overrides);
+
+// Checks relations between keys (e.g. the control period is a multiple of the physics step).
+void ValidateConfig(const Config& config);
+
+// The resolved config as a TOML document with one comment per key.
+std::string ConfigToToml(const Config& config);
+
+// The default preset shipped in the source tree (configs/aprl.toml).
+std::filesystem::path DefaultConfigPath();
+
+// A path from a config (scene file, asset): absolute, relative to the working folder if it exists there,
+// else relative to the source tree.
+std::filesystem::path ResolveDataPath(const std::string& path);
+
+}  // namespace aprl

@@ -1,0 +1,92 @@
+#include "aprl/train/config.h"
+
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "aprl/core/error.h"
+
+namespace aprl {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::filesystem::path WriteFile(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::path(testing::TempDir()) / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string ErrorOf(const std::filesystem::path& path, const std::vector<std::string>& overrides = {}) {
+  try {
+    LoadConfig(path, overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ConfigTest, DefaultPresetEqualsBuiltInDefaults) {
+  // configs/aprl.toml is documentation of the defaults: it must not drift from the settings structs.
+  EXPECT_EQ(ConfigToToml(LoadConfig(DefaultConfigPath(), {})), ConfigToToml(Config{}));
+}
+
+TEST(ConfigTest, FileAndOverridesSetValues) {
+  const auto path = WriteFile("a.toml", "[agent]\nutd = 10\nactor_hidden = [64, 32]\n[robot]\nkp = 25\n");
+  const Config c = LoadConfig(path, {"agent.utd=5", "sim.scene=assets/go1/other.xml", "task.velocity_noise_std=0"});
+  EXPECT_EQ(c.agent.utd, 5);
+  EXPECT_EQ(c.agent.actor_hidden, (std::vector<int>{64, 32}));
+  EXPECT_DOUBLE_EQ(c.robot.kp, 25.0);  // an integer is accepted for a number
+  EXPECT_EQ(c.sim.scene, "assets/go1/other.xml");
+  EXPECT_DOUBLE_EQ(c.task.velocity_noise_std, 0.0);
+}
+
+TEST(ConfigTest, UnknownKeyNamesClosestKey) {
+  const auto path = WriteFile("b.toml", "[agent]\nutdd = 10\n");
+  const std::string error = ErrorOf(path);
+  EXPECT_THAT(error, HasSubstr("unknown config key 'agent.utdd'"));
+  EXPECT_THAT(error, HasSubstr("did you mean 'agent.utd'"));
+  EXPECT_THAT(ErrorOf({}, {"robots.kp=3"}), HasSubstr("did you mean 'robot.kp'"));
+  // A right name under the wrong section points to the right section.
+  EXPECT_THAT(ErrorOf({}, {"task.kp=3"}), HasSubstr("did you mean 'robot.kp'"));
+}
+
+TEST(ConfigTest, WrongTypeNamesKeyValueAndAllowed) {
+  const std::string error = ErrorOf({}, {"agent.utd=\"many\""});
+  EXPECT_THAT(error, HasSubstr("agent.utd = 'many' has the wrong type"));
+  EXPECT_THAT(error, HasSubstr("an integer in [1, 1000]"));
+  EXPECT_THAT(ErrorOf({}, {"agent.utd=2.5"}), HasSubstr("has the wrong type"));
+  EXPECT_THAT(ErrorOf({}, {"agent.critic_layer_norm=1"}), HasSubstr("true or false"));
+  EXPECT_THAT(ErrorOf({}, {"agent.actor_hidden=[64, 1.5]"}), HasSubstr("has the wrong type"));
+}
+
+TEST(ConfigTest, OutOfRangeNamesRange) {
+  const std::string error = ErrorOf({}, {"robot.power_protect_factor=1.5"});
+  EXPECT_THAT(error, HasSubstr("robot.power_protect_factor = 1.5 is out of range"));
+  EXPECT_THAT(error, HasSubstr("[0.05, 1.0]"));
+  EXPECT_THAT(ErrorOf({}, {"agent.utd=0"}), HasSubstr("out of range"));
+  EXPECT_THAT(ErrorOf({}, {"robot.actuator_torque_limit=[1, 2, -3]"}), HasSubstr("out of range"));
+}
+
+TEST(ConfigTest, FileErrorsNameTheFile) {
+  EXPECT_THAT(ErrorOf("/nonexistent/x.toml"), HasSubstr("/nonexistent/x.toml does not exist"));
+  const auto bad = WriteFile("c.toml", "[agent\nutd = 3\n");
+  EXPECT_THAT(ErrorOf(bad), HasSubstr("c.toml line 1"));
+  EXPECT_THAT(ErrorOf({}, {"agent.utd"}), HasSubstr("expected section.key=value"));
+}
+
+TEST(ConfigTest, CrossKeyChecks) {
+  EXPECT_THAT(ErrorOf({}, {"sim.physics_dt=0.003"}), HasSubstr("not a multiple of sim.physics_dt"));
+  EXPECT_THAT(ErrorOf({}, {"task.filter_cutoff_hz=12"}), HasSubstr("Nyquist"));
+}
+
+TEST(ConfigTest, ResolvedTomlLoadsBackIdentically) {
+  const Config original = LoadConfig({}, {"agent.utd=7", "agent.tau=0.1234567890123", "robot.kd=0.3"});
+  const auto path = WriteFile("resolved.toml", ConfigToToml(original));
+  EXPECT_EQ(ConfigToToml(LoadConfig(path, {})), ConfigToToml(original));
+  EXPECT_EQ(LoadConfig(path, {}).agent.tau, 0.1234567890123);
+}
+
+}  // namespace
+}  // namespace aprl
