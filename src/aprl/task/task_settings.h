@@ -22,7 +22,8 @@ struct RewardSettings {
   double smooth_torque_weight = 0.005;  // -w·(|Δτ|^1.5 - 150)
   double roll_rate_weight = 0.2;      // 0.5 - w·|ω_x|^1.4
   double pitch_rate_weight = 0.4;     // 0.5 - w·|ω_y|^1.4
-  double yaw_change_weight = 4.0;     // w·(0.1 + |v|)·h(yaw change)
+  double yaw_change_weight = 4.0;     // w·√N·(0.1 + |v|)·h(mean yaw change over the last N steps)
+  int yaw_change_window = 1;          // N, control steps averaged by the yaw-change term
 };
 
 }  // namespace aprl

@@ -58,12 +58,15 @@ void AddRewardKeys(ConfigSchema& s, RewardSettings& c) {
   s.AddDouble("reward.roll_rate_weight", &c.roll_rate_weight, 0.0, 100.0, "roll rate term");
   s.AddDouble("reward.pitch_rate_weight", &c.pitch_rate_weight, 0.0, 100.0, "pitch rate term");
   s.AddDouble("reward.yaw_change_weight", &c.yaw_change_weight, 0.0, 100.0, "heading-keeping term");
+  s.AddInt("reward.yaw_change_window", &c.yaw_change_window, 1, 1000,
+           "control steps averaged by the heading-keeping term");
 }
 
 void AddAgentKeys(ConfigSchema& s, AgentSettings& c) {
   s.AddInt("agent.utd", &c.utd, 1, 1000, "critic updates per environment step");
   s.AddInt("agent.batch_size", &c.batch_size, 1, 65536, "transitions per gradient step");
   s.AddIntList("agent.actor_hidden", &c.actor_hidden, 1, 4096, "actor layer widths");
+  s.AddInt("agent.num_critics", &c.num_critics, 1, 16, "critics in the ensemble");
   s.AddIntList("agent.critic_hidden", &c.critic_hidden, 1, 4096, "critic layer widths");
   s.AddIntList("agent.dynamics_hidden", &c.dynamics_hidden, 1, 4096, "dynamics model layer widths");
   s.AddDouble("agent.actor_lr", &c.actor_lr, 0.0, 1.0, "actor learning rate");
