@@ -9,6 +9,7 @@ struct AgentSettings {
   int utd = 20;                             // critic updates per environment step (update-to-data ratio)
   int batch_size = 256;                     // transitions per gradient step
   std::vector<int> actor_hidden = {256, 256};     // actor layer widths
+  int num_critics = 2;                      // critics in the ensemble (min over all for the target)
   std::vector<int> critic_hidden = {256, 256};    // each critic's layer widths
   std::vector<int> dynamics_hidden = {256, 256};  // dynamics model layer widths
   double actor_lr = 3e-4;                   // Adam learning rates
@@ -23,6 +24,7 @@ struct AgentSettings {
   bool critic_layer_norm = true;            // LayerNorm after dropout in the critics
   double critic_grad_clip = 100.0;          // global-norm clip of the critic gradient; 0 = none
   int replay_capacity = 200000;             // transitions kept; the oldest are overwritten beyond this
+  int threads = 2;                          // worker threads (the critics of the ensemble run in parallel)
 };
 
 }  // namespace aprl

@@ -1,0 +1,33 @@
+#include "aprl/agent/actor.h"
+
+#include <numbers>
+
+namespace aprl {
+
+Actor::Actor(int obs_dim, int action_dim, const AgentSettings& settings)
+    : action_dim_(action_dim),
+      network_(MlpSpec{.inputs = obs_dim, .hidden = settings.actor_hidden, .outputs = 2 * action_dim}, "actor"),
+      adam_(network_.parameters(), AdamSettings{.learning_rate = static_cast<float>(settings.actor_lr)}) {}
+
+void Actor::Reinitialize(Rng& init_rng) {
+  network_.InitOrthogonal(std::numbers::sqrt2_v<float>, init_rng);
+  adam_.Reset();
+}
+
+void Actor::Sample(const ConstMatrixRef& obs, MlpWorkspace& ws, TanhGaussianSample& sample) const {
+  network_.Forward(obs, ws, nullptr);
+  EvaluateTanhGaussian(ws.output, sample);
+}
+
+Eigen::MatrixXf Actor::DeterministicAction(const ConstMatrixRef& obs, MlpWorkspace& ws) const {
+  network_.Forward(obs, ws, nullptr);
+  return aprl::DeterministicAction(ws.output);
+}
+
+void Actor::Gradients(const ConstMatrixRef& obs, MlpWorkspace& ws, const TanhGaussianSample& sample,
+                      const Eigen::MatrixXf& d_action, const Eigen::RowVectorXf& d_log_prob) {
+  TanhGaussianBackward(ws.output, sample, d_action, d_log_prob, d_head_);
+  network_.Backward(obs, d_head_, ws, /*parameter_gradients=*/true);
+}
+
+}  // namespace aprl

@@ -1,0 +1,128 @@
+#include "aprl/agent/droq_agent.h"
+
+#include <omp.h>
+
+#include <stdexcept>
+
+namespace aprl {
+
+DroqAgent::DroqAgent(int obs_dim, int action_dim, const AgentSettings& settings, uint64_t seed)
+    : settings_(settings),
+      obs_dim_(obs_dim),
+      action_dim_(action_dim),
+      init_rng_(seed, "init"),
+      actor_rng_(seed, "actor"),
+      explore_rng_(seed, "explore"),
+      actor_(obs_dim, action_dim, settings),
+      critics_(obs_dim, action_dim, settings, seed),
+      dynamics_(obs_dim, action_dim, settings),
+      temperature_(static_cast<float>(settings.init_temperature), static_cast<float>(settings.target_entropy),
+                   static_cast<float>(settings.temperature_lr)),
+      next_samples_(settings.utd),
+      slice_workspaces_(settings.threads) {
+  Reinitialize();
+}
+
+void DroqAgent::Reinitialize() {
+  actor_.Reinitialize(init_rng_);
+  critics_.Reinitialize(init_rng_);
+  dynamics_.Reinitialize(init_rng_);
+  temperature_.Reinitialize();
+}
+
+void DroqAgent::SampleNextActions(const TransitionBatch& batch) {
+  // The actor does not change during the critic steps, so a' ~ π(s') for all slices is drawn up front:
+  // noise serially (one stream, independent of the thread count), the forward passes in parallel.
+  const int b = settings_.batch_size, slices = settings_.utd;
+  for (auto& s : next_samples_) {
+    s.noise.resize(action_dim_, b);
+    actor_rng_.FillNormal(s.noise.data(), static_cast<int>(s.noise.size()));
+  }
+#pragma omp parallel for num_threads(settings_.threads) schedule(static)
+  for (int k = 0; k < slices; ++k) {
+    actor_.Sample(batch.next_observation.middleCols(k * b, b), slice_workspaces_[omp_get_thread_num()],
+                  next_samples_[k]);
+  }
+}
+
+UpdateInfo DroqAgent::Update(const TransitionBatch& batch, const ActionPenalty* penalty) {
+  const int b = settings_.batch_size, slices = settings_.utd;
+  if (batch.size() != b * slices) {
+    throw std::invalid_argument("DroqAgent::Update needs utd × batch_size = " + std::to_string(b * slices) +
+                                " transitions, got " + std::to_string(batch.size()));
+  }
+  UpdateInfo info;
+  SampleNextActions(batch);
+  const float alpha = temperature_.value();
+  for (int k = 0; k < slices; ++k) {
+    const CriticTargetInputs target{batch.next_observation.middleCols(k * b, b), next_samples_[k].action,
+                                    next_samples_[k].log_prob, batch.reward.segment(k * b, b),
+                                    batch.mask.segment(k * b, b), alpha};
+    info.critic_loss +=
+        critics_.Update(batch.observation.middleCols(k * b, b), batch.action.middleCols(k * b, b), target);
+  }
+  info.critic_loss /= static_cast<float>(slices);
+  info.q_mean = critics_.last_q_mean();
+  info.critic_gradient_norm = critics_.last_gradient_norm();
+
+  const int last = (slices - 1) * b;
+  UpdateActorAndTemperature(batch.observation.middleCols(last, b), penalty, info);
+  info.dynamics_loss = dynamics_.Update(batch.observation.middleCols(last, b), batch.action.middleCols(last, b),
+                                        batch.next_observation.middleCols(last, b));
+  return info;
+}
+
+float DroqAgent::ActorGradients(const ConstMatrixRef& obs, const Eigen::MatrixXf& noise, const ActionPenalty* penalty,
+                               UpdateInfo& info) {
+  const Eigen::Index b = obs.cols();
+  const float inv_b = 1.0f / static_cast<float>(b);
+  const float alpha = temperature_.value();
+  actor_sample_.noise = noise;
+  actor_.Sample(obs, actor_workspace_, actor_sample_);
+  // L = mean_b [α log π − mean_k Q_k(s, ã) + P(ã)], critics and α frozen.
+  critics_.MeanValueAndActionGradient(obs, actor_sample_.action, -inv_b, q_, d_action_);
+  float penalty_mean = 0;
+  if (penalty != nullptr) {
+    penalty->Evaluate(actor_sample_.action, penalty_, penalty_gradient_);
+    d_action_ += inv_b * penalty_gradient_;
+    penalty_mean = penalty_.mean();
+  }
+  d_log_prob_.setConstant(b, alpha * inv_b);
+  actor_.Gradients(obs, actor_workspace_, actor_sample_, d_action_, d_log_prob_);
+  const float log_prob_mean = actor_sample_.log_prob.mean();
+  info.penalty = penalty_mean;
+  info.entropy = -log_prob_mean;
+  info.actor_loss = alpha * log_prob_mean - q_.mean() + penalty_mean;
+  return info.actor_loss;
+}
+
+void DroqAgent::UpdateActorAndTemperature(const ConstMatrixRef& obs, const ActionPenalty* penalty,
+                                          UpdateInfo& info) {
+  noise_.resize(action_dim_, obs.cols());
+  actor_rng_.FillNormal(noise_.data(), static_cast<int>(noise_.size()));
+  ActorGradients(obs, noise_, penalty, info);
+  actor_.Step();
+  // The entropy is that of the pre-update actor's samples, as in the released code.
+  info.temperature_loss = temperature_.Update(info.entropy);
+  info.temperature = temperature_.value();
+}
+
+Eigen::VectorXf DroqAgent::SampleAction(const Eigen::VectorXf& observation) {
+  act_sample_.noise.resize(action_dim_, 1);
+  explore_rng_.FillNormal(act_sample_.noise.data(), action_dim_);
+  actor_.Sample(observation, act_workspace_, act_sample_);
+  return act_sample_.action.col(0);
+}
+
+Eigen::VectorXf DroqAgent::DeterministicAction(const Eigen::VectorXf& observation) {
+  return actor_.DeterministicAction(observation, act_workspace_).col(0);
+}
+
+std::vector<std::pair<std::string, Rng*>> DroqAgent::generators() {
+  std::vector<std::pair<std::string, Rng*>> g = {
+      {"init", &init_rng_}, {"actor", &actor_rng_}, {"explore", &explore_rng_}};
+  for (int k = 0; k < critics_.size(); ++k) g.emplace_back("critic_dropout" + std::to_string(k), &critics_.dropout_rng(k));
+  return g;
+}
+
+}  // namespace aprl
