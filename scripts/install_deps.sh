@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev
   python3 python3-numpy python3-torch   # bench/compare/droq_torch.py
+  libopenblas0-pthread     # the BLAS Debian's torch should run on (the reference BLAS is ~20x slower)
 )
 
 missing=()

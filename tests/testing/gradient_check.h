@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>
@@ -28,27 +29,40 @@ inline void ExpectGradientMatches(Eigen::MatrixXf& values, const Eigen::MatrixXf
   ASSERT_EQ(values.cols(), analytic.cols()) << what;
   const Eigen::Index n = values.size();
   const Eigen::Index stride = std::max<Eigen::Index>(1, n / options.max_entries);
+  const double h = options.step;
+  int checked = 0, kinks = 0;
   for (Eigen::Index i = 0; i < n; i += stride) {
     const float original = values.data()[i];
-    values.data()[i] = original + static_cast<float>(options.step);
+    const double mid = loss();
+    values.data()[i] = original + static_cast<float>(h);
     const double up = loss();
-    values.data()[i] = original - static_cast<float>(options.step);
+    values.data()[i] = original - static_cast<float>(h);
     const double down = loss();
     values.data()[i] = original;
-    const double numeric = (up - down) / (2 * options.step);
+    // A ReLU switching inside [x − h, x + h] makes the one-sided slopes disagree: no derivative to check there.
+    const double forward = (up - mid) / h, backward = (mid - down) / h;
+    ++checked;
+    if (std::abs(forward - backward) > 0.1 * std::max(std::abs(forward), std::abs(backward)) + 1e-2) {
+      ++kinks;
+      continue;
+    }
+    const double numeric = (up - down) / (2 * h);
     const double exact = analytic.data()[i];
     const double tolerance =
         options.absolute_tolerance + options.relative_tolerance * std::max(std::abs(numeric), std::abs(exact));
     EXPECT_NEAR(exact, numeric, tolerance) << what << " entry " << i;
   }
+  EXPECT_LE(kinks * 4, checked) << what << ": too many entries at a kink to check the gradient";
 }
 
-// The same for every parameter of a network, whose grads hold the analytic gradient.
+// The same for every parameter of a network, whose grads hold the analytic gradient. All gradients are
+// taken before the first evaluation, so a loss() that recomputes gradients does not disturb the check.
 inline void ExpectParameterGradientsMatch(const ParameterList& params, const std::function<double()>& loss,
                                           const GradientCheckOptions& options = {}) {
-  for (Parameter* p : params) {
-    const Eigen::MatrixXf analytic = p->grad;
-    ExpectGradientMatches(p->value, analytic, loss, p->name, options);
+  std::vector<Eigen::MatrixXf> analytic;
+  for (const Parameter* p : params) analytic.push_back(p->grad);
+  for (size_t i = 0; i < params.size(); ++i) {
+    ExpectGradientMatches(params[i]->value, analytic[i], loss, params[i]->name, options);
   }
 }
 

@@ -1,0 +1,113 @@
+#include "aprl/agent/agent_state.h"
+
+#include <string>
+
+#include "aprl/core/error.h"
+#include "aprl/nn/parameter_io.h"
+
+namespace aprl {
+namespace {
+
+// The agent's optimizers, in a fixed order.
+std::vector<Adam*> Optimizers(DroqAgent& agent) {
+  std::vector<Adam*> optimizers = {&agent.actor().optimizer()};
+  for (int k = 0; k < agent.critics().size(); ++k) optimizers.push_back(&agent.critics().optimizer(k));
+  optimizers.push_back(&agent.dynamics().optimizer());
+  optimizers.push_back(&agent.temperature().optimizer());
+  return optimizers;
+}
+
+ParameterList Weights(DroqAgent& agent) {
+  ParameterList all;
+  auto add = [&all](const ParameterList& p) { all.insert(all.end(), p.begin(), p.end()); };
+  add(agent.actor().network().parameters());
+  for (int k = 0; k < agent.critics().size(); ++k) {
+    add(agent.critics().critic(k).parameters());
+    add(agent.critics().target(k).parameters());
+  }
+  add(agent.dynamics().network().parameters());
+  all.push_back(&agent.temperature().log_alpha());
+  return all;
+}
+
+std::string RngText(const Rng::State& s) {
+  return std::to_string(s[0]) + " " + std::to_string(s[1]) + " " + std::to_string(s[2]) + " " + std::to_string(s[3]);
+}
+
+Rng::State ParseRng(const std::string& text, const std::string& origin) {
+  Rng::State s;
+  size_t pos = 0;
+  try {
+    for (auto& word : s) {
+      size_t used = 0;
+      word = std::stoull(text.substr(pos), &used);
+      pos += used;
+    }
+  } catch (const std::exception&) {
+    throw InputError(origin + ": malformed generator state '" + text + "'");
+  }
+  return s;
+}
+
+std::map<std::string, std::string> Shapes(DroqAgent& agent) {
+  auto widths = [](const std::vector<int>& w) {
+    std::string s;
+    for (int x : w) s += (s.empty() ? "" : ",") + std::to_string(x);
+    return s;
+  };
+  const AgentSettings& s = agent.settings();
+  return {{"format", "aprl-agent-1"},
+          {"actor_hidden", widths(s.actor_hidden)},
+          {"critic_hidden", widths(s.critic_hidden)},
+          {"dynamics_hidden", widths(s.dynamics_hidden)},
+          {"num_critics", std::to_string(s.num_critics)}};
+}
+
+}  // namespace
+
+void SaveAgentWeights(DroqAgent& agent, const std::filesystem::path& path) {
+  TensorMap tensors;
+  AddTensors(Weights(agent), "", tensors);
+  SaveSafetensors(path, tensors, Shapes(agent));
+}
+
+void SaveAgentState(DroqAgent& agent, const std::filesystem::path& path) {
+  TensorMap tensors;
+  AddTensors(Weights(agent), "", tensors);
+  std::map<std::string, std::string> metadata = Shapes(agent);
+  for (Adam* adam : Optimizers(agent)) {
+    const ParameterList& p = adam->parameters();
+    AddTensors(p, adam->first_moments(), "adam_m/", tensors);
+    AddTensors(p, adam->second_moments(), "adam_v/", tensors);
+    metadata["adam_steps/" + p.front()->name] = std::to_string(adam->steps());
+  }
+  for (auto& [name, rng] : agent.generators()) metadata["rng/" + name] = RngText(rng->state());
+  SaveSafetensors(path, tensors, metadata);
+}
+
+void LoadAgent(DroqAgent& agent, const std::filesystem::path& path) {
+  std::map<std::string, std::string> metadata;
+  const TensorMap tensors = LoadSafetensors(path, &metadata);
+  const std::string origin = path.string();
+  for (const auto& [key, value] : Shapes(agent)) {
+    if (metadata[key] != value) {
+      throw InputError(origin + ": " + key + " is '" + metadata[key] + "' in the file but '" + value +
+                       "' in the config; load it with the layer sizes it was trained with");
+    }
+  }
+  ReadTensors(tensors, "", Weights(agent), origin);
+  if (!metadata.contains("rng/init")) return;  // weights only
+  for (Adam* adam : Optimizers(agent)) {
+    const ParameterList& p = adam->parameters();
+    ReadTensors(tensors, "adam_m/", p, adam->first_moments(), origin);
+    ReadTensors(tensors, "adam_v/", p, adam->second_moments(), origin);
+    adam->set_steps(std::stoll(metadata["adam_steps/" + p.front()->name]));
+  }
+  for (auto& [name, rng] : agent.generators()) {
+    const auto it = metadata.find("rng/" + name);
+    if (it == metadata.end()) throw InputError(origin + ": generator state rng/" + name + " is missing");
+    rng->set_state(ParseRng(it->second, origin));
+  }
+}
+
+}  // namespace aprl

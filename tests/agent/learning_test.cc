@@ -1,0 +1,67 @@
+// Proof that the agent learns: the pendulum swing-up, trained from scratch within a CI-sized budget.
+#include <gtest/gtest.h>
+
+#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/replay_buffer.h"
+#include "pendulum.h"
+
+namespace aprl {
+namespace {
+
+using testing::Pendulum;
+
+double EvaluateReturn(DroqAgent& agent, int episodes, uint64_t seed) {
+  Pendulum env(seed);
+  double total = 0;
+  for (int e = 0; e < episodes; ++e) {
+    Eigen::VectorXf obs = env.Reset();
+    while (!env.done()) {
+      total += env.Step(agent.DeterministicAction(obs)[0]);
+      obs = env.Observation();
+    }
+  }
+  return total / episodes;
+}
+
+TEST(LearningTest, SwingsUpThePendulum) {
+  AgentSettings s;
+  s.utd = 2;
+  s.batch_size = 128;
+  s.actor_hidden = s.critic_hidden = s.dynamics_hidden = {64, 64};
+  s.target_entropy = -1.0;
+  s.actor_lr = s.critic_lr = s.temperature_lr = 1e-3;
+  s.threads = 1;
+  const int kRandomSteps = 1000, kSteps = 9000;
+  DroqAgent agent(Pendulum::kObsDim, Pendulum::kActionDim, s, 0);
+  ReplayBuffer buffer(kSteps, Pendulum::kObsDim, Pendulum::kActionDim, 0);
+  Pendulum env(1);
+  Rng explore(0, "uniform");
+  TransitionBatch batch;
+  // Holding a = 0 scores about −1200 per episode (the pendulum mostly hangs); the threshold −400 needs a
+  // swing-up and balance in nearly every episode.
+  const double before = EvaluateReturn(agent, 10, 7);
+  Eigen::VectorXf obs = env.Reset();
+  for (int step = 0; step < kSteps; ++step) {
+    Eigen::VectorXf action(1);
+    if (step < kRandomSteps) {
+      action[0] = static_cast<float>(explore.Uniform(-1.0, 1.0));
+    } else {
+      action = agent.SampleAction(obs);
+    }
+    const float reward = static_cast<float>(env.Step(action[0]));
+    const Eigen::VectorXf next = env.Observation();
+    buffer.Insert(obs.data(), action.data(), reward, /*mask=*/1.0f, next.data());  // time limits are no terminals
+    obs = env.done() ? env.Reset() : next;
+    if (step >= kRandomSteps) {
+      buffer.Sample(agent.samples_per_update(), &batch);
+      agent.Update(batch, nullptr);
+    }
+  }
+  const double after = EvaluateReturn(agent, 10, 7);
+  std::printf("pendulum mean return over 10 episodes: before %.1f, after %.1f\n", before, after);
+  EXPECT_LT(before, -700.0);
+  EXPECT_GT(after, -400.0);
+}
+
+}  // namespace
+}  // namespace aprl
