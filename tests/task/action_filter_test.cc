@@ -46,7 +46,8 @@ TEST(ActionFilterTest, FirstOutputBlendsInputWithResetValue) {
 TEST(ActionFilterTest, ResetValueHeldPassesUnchanged) {
   ActionFilter filter(8.0, 20.0);
   filter.Reset(NominalPose());
-  for (int i = 0; i < 5; ++i) EXPECT_LT((filter.Filter(NominalPose()) - NominalPose()).cwiseAbs().maxCoeff(), 1e-14);
+  for (int i = 0; i < 5; ++i)
+    EXPECT_LT((filter.Filter(NominalPose()) - NominalPose()).cwiseAbs().maxCoeff(), 1e-14);
 }
 
 TEST(ActionFilterTest, ZeroCutoffPassesThrough) {

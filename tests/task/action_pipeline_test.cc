@@ -30,7 +30,8 @@ TEST(ActionPipelineTest, FilterOvershootIsClippedToTheRange) {
   bool overshoot = false;
   for (int i = 0; i < 30; ++i) {
     const float a = i < 15 ? -1.0f : 1.0f;
-    const JointVector raw = unclipped.Filter(pipeline.rescale().ToJointTarget(Eigen::VectorXf::Constant(12, a)));
+    const JointVector raw =
+        unclipped.Filter(pipeline.rescale().ToJointTarget(Eigen::VectorXf::Constant(12, a)));
     const JointCommand command = pipeline.Apply(Constant(a));
     EXPECT_TRUE((command.target.array() <= JointUpperLimits().array()).all());
     EXPECT_TRUE((command.target.array() >= JointLowerLimits().array()).all());

@@ -2,10 +2,10 @@
 // save/restore, independent of the physics.
 #include "aprl/task/go1_walk_task.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "aprl/core/error.h"
 
@@ -62,7 +62,8 @@ TEST(Go1WalkTaskTest, StepSendsFilteredTargetAndShowsCommandedOne) {
   Go1WalkTask task(robot, TaskSettings{}, RewardSettings{}, 0.05, 1);
   task.Reset();
   const StepResult r = task.Step(Constant(1.0f));
-  const JointVector expected_target = 0.6389455251590224 * JointUpperLimits() + 0.3610544748409776 * NominalPose();
+  const JointVector expected_target =
+      0.6389455251590224 * JointUpperLimits() + 0.3610544748409776 * NominalPose();
   EXPECT_LT((robot.last_target - expected_target).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_EQ(r.diagnostics.joint_target, robot.last_target);
   // The observation's previous target is the pre-filter command of the action just executed.
@@ -142,7 +143,9 @@ TEST(Go1WalkTaskTest, RestoredStateContinuesBitForBit) {
   reward.yaw_change_window = 3;
   Go1WalkTask task(robot, TaskSettings{}, reward, 0.05, 7);
   task.Reset();
-  auto action = [](int i) { return Eigen::VectorXf::LinSpaced(kActionDim, -1.0f, 1.0f) * std::sin(0.7f * i); };
+  auto action = [](int i) {
+    return Eigen::VectorXf::LinSpaced(kActionDim, -1.0f, 1.0f) * std::sin(0.7f * i);
+  };
   for (int i = 0; i < 5; ++i) task.Step(action(i));
   const std::vector<double> saved = task.SaveState();
   std::vector<StepResult> first;

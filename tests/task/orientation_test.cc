@@ -1,10 +1,10 @@
 #include "aprl/task/orientation.h"
 
-#include <cmath>
-#include <numbers>
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <numbers>
 
 namespace aprl {
 namespace {
@@ -12,13 +12,14 @@ namespace {
 Eigen::Vector4d Wxyz(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 
 Eigen::Quaterniond FromXYZ(double roll, double pitch, double yaw) {
-  return Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+  return Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()) *
+         Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
          Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
 }
 
 TEST(OrientationTest, RecoversXYZAngles) {
-  for (const auto& [roll, pitch, yaw] : {std::array{0.3, -0.2, 1.0}, std::array{-1.0, 0.7, -2.5},
-                                         std::array{0.0, 0.0, 3.0}}) {
+  for (const auto& [roll, pitch, yaw] :
+       {std::array{0.3, -0.2, 1.0}, std::array{-1.0, 0.7, -2.5}, std::array{0.0, 0.0, 3.0}}) {
     const EulerAngles e = EulerXYZ(Wxyz(FromXYZ(roll, pitch, yaw)));
     EXPECT_NEAR(e.roll, roll, 1e-12);
     EXPECT_NEAR(e.pitch, pitch, 1e-12);

@@ -1,8 +1,8 @@
 #include "aprl/task/termination.h"
 
-#include <numbers>
-
 #include <gtest/gtest.h>
+
+#include <numbers>
 
 namespace aprl {
 namespace {

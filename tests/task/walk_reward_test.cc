@@ -1,9 +1,9 @@
 #include "aprl/task/walk_reward.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "aprl/core/random.h"
 #include "aprl/task/reward_functions.h"
@@ -22,7 +22,8 @@ RobotState Standing() {
 
 Eigen::Vector4d YawQuaternion(double yaw) { return {std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)}; }
 
-RewardTerms ComputeOnce(const RobotState& state, const Eigen::Vector3d& velocity, const RobotState& at_reset) {
+RewardTerms ComputeOnce(const RobotState& state, const Eigen::Vector3d& velocity,
+                        const RobotState& at_reset) {
   WalkReward reward(RewardSettings{}, kDt);
   reward.Reset(at_reset, EulerXYZ(at_reset.orientation));
   return reward.Compute(state, EulerXYZ(state.orientation), velocity);
@@ -98,7 +99,8 @@ TEST(WalkRewardTest, SmoothTorqueComparesWithPreviousStep) {
   EXPECT_NEAR(reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero()).at("smooth_torque"),
               0.75 - 0.005 * 8.0, 1e-12);
   // Same torque again: no change.
-  EXPECT_DOUBLE_EQ(reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero()).at("smooth_torque"), 0.75);
+  EXPECT_DOUBLE_EQ(reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero()).at("smooth_torque"),
+                   0.75);
 }
 
 TEST(WalkRewardTest, AngularRates) {
@@ -121,8 +123,8 @@ TEST(WalkRewardTest, YawChangeTerm) {
   before.orientation = YawQuaternion(std::numbers::pi - 0.01);
   s.orientation = YawQuaternion(-std::numbers::pi + 0.01);
   const double change = 0.02 / margin;
-  EXPECT_NEAR(ComputeOnce(s, v, before).at("yaw_change"),
-              4 * 0.6 * (1.1 - 0.9 * std::pow(change, 1.6)), 1e-9);
+  EXPECT_NEAR(ComputeOnce(s, v, before).at("yaw_change"), 4 * 0.6 * (1.1 - 0.9 * std::pow(change, 1.6)),
+              1e-9);
 }
 
 TEST(WalkRewardTest, YawChangeWindowAverages) {
@@ -155,9 +157,7 @@ TEST(WalkRewardTest, StandingStillWithVelocityNoiseGivesAboutThreePointThree) {
   EXPECT_NEAR(sum / kSteps, 3.3 + 0.24, 0.1);
 }
 
-TEST(WalkRewardTest, UnknownTermNameThrows) {
-  EXPECT_THROW(RewardTerms{}.at("energy"), std::out_of_range);
-}
+TEST(WalkRewardTest, UnknownTermNameThrows) { EXPECT_THROW(RewardTerms{}.at("energy"), std::out_of_range); }
 
 }  // namespace
 }  // namespace aprl

@@ -24,7 +24,8 @@ JointVector ActionRescale::ToJointTarget(const Eigen::Ref<const Eigen::VectorXf>
   for (int j = 0; j < kNumJoints; ++j) {
     const double a = std::clamp(static_cast<double>(action[j]), -1.0, 1.0);
     // Each side has its own span so that a = 0 stays the nominal pose although it is off-centre in the range.
-    target[j] = a < 0.0 ? center_[j] + a * (center_[j] - lower_[j]) : center_[j] + a * (upper_[j] - center_[j]);
+    target[j] =
+        a < 0.0 ? center_[j] + a * (center_[j] - lower_[j]) : center_[j] + a * (upper_[j] - center_[j]);
   }
   return target;
 }

@@ -14,14 +14,17 @@ namespace {
 // Bumped whenever the layout of SaveState changes, so an old checkpoint is refused instead of misread.
 constexpr double kStateLayoutVersion = 1;
 
-void AppendJoints(const JointVector& v, std::vector<double>& out) { out.insert(out.end(), v.begin(), v.end()); }
+void AppendJoints(const JointVector& v, std::vector<double>& out) {
+  out.insert(out.end(), v.begin(), v.end());
+}
 
 // Reads SaveState's numbers in order and checks that there are enough of them.
 class StateReader {
  public:
   explicit StateReader(const std::vector<double>& data) : data_(data) {}
   double Next() {
-    if (pos_ >= data_.size()) throw InputError("task state is truncated (" + std::to_string(data_.size()) + " values)");
+    if (pos_ >= data_.size())
+      throw InputError("task state is truncated (" + std::to_string(data_.size()) + " values)");
     return data_[pos_++];
   }
   JointVector Joints() {
@@ -38,8 +41,8 @@ class StateReader {
 
 }  // namespace
 
-Go1WalkTask::Go1WalkTask(Robot& robot, const TaskSettings& task, const RewardSettings& reward, double control_dt,
-                         uint64_t seed)
+Go1WalkTask::Go1WalkTask(Robot& robot, const TaskSettings& task, const RewardSettings& reward,
+                         double control_dt, uint64_t seed)
     : robot_(robot),
       settings_(task),
       control_dt_(control_dt),
@@ -48,8 +51,8 @@ Go1WalkTask::Go1WalkTask(Robot& robot, const TaskSettings& task, const RewardSet
       noise_rng_(seed, "task.velocity_noise") {
   // The filter and the yaw margin are designed for the period; a robot stepping at another rate breaks both.
   if (std::abs(robot.control_dt() - control_dt) > 1e-9) {
-    throw std::invalid_argument("task control_dt " + std::to_string(control_dt) + " s differs from the robot's " +
-                                std::to_string(robot.control_dt()) + " s");
+    throw std::invalid_argument("task control_dt " + std::to_string(control_dt) +
+                                " s differs from the robot's " + std::to_string(robot.control_dt()) + " s");
   }
 }
 
@@ -138,7 +141,8 @@ void Go1WalkTask::RestoreState(const std::vector<double>& state) {
                      std::to_string(reward_.yaw_change_window()));
   }
   for (int i = 0; i < num_changes; ++i) memory.yaw_changes.push_back(in.Next());
-  if (!in.done()) throw InputError("task state has " + std::to_string(state.size()) + " values, more than expected");
+  if (!in.done())
+    throw InputError("task state has " + std::to_string(state.size()) + " values, more than expected");
 
   // Only commit once everything was read, so a bad state leaves the task unchanged.
   started_ = started;

@@ -2,10 +2,9 @@
 // into observations, rewards and episode ends (spec §2-§5). The same task drives the simulated and real Go1.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "aprl/core/random.h"
 #include "aprl/robot/robot.h"

@@ -3,7 +3,8 @@
 namespace aprl {
 
 Eigen::VectorXf BuildObservation(const RobotState& state, const EulerAngles& angles,
-                                 const Eigen::Vector3d& observed_velocity, const JointVector& previous_target) {
+                                 const Eigen::Vector3d& observed_velocity,
+                                 const JointVector& previous_target) {
   Eigen::VectorXf obs(kObservationDim);
   obs.segment<4>(kObsFootForce) = (state.foot_force / kFootForceScale).cast<float>();
   obs[kObsImu + 0] = static_cast<float>(angles.roll);

@@ -25,6 +25,7 @@ inline constexpr double kFootForceScale = 50.0;  // N
 
 // The observation of `state`, with the noisy velocity the agent sees and the previous joint target.
 Eigen::VectorXf BuildObservation(const RobotState& state, const EulerAngles& angles,
-                                 const Eigen::Vector3d& observed_velocity, const JointVector& previous_target);
+                                 const Eigen::Vector3d& observed_velocity,
+                                 const JointVector& previous_target);
 
 }  // namespace aprl

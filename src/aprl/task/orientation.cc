@@ -1,15 +1,15 @@
 #include "aprl/task/orientation.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
-
-#include <Eigen/Geometry>
 
 namespace aprl {
 
 EulerAngles EulerXYZ(const Eigen::Vector4d& quaternion) {
-  const Eigen::Matrix3d r =
-      Eigen::Quaterniond(quaternion[0], quaternion[1], quaternion[2], quaternion[3]).normalized().toRotationMatrix();
+  const Eigen::Matrix3d r = Eigen::Quaterniond(quaternion[0], quaternion[1], quaternion[2], quaternion[3])
+                                .normalized()
+                                .toRotationMatrix();
   // Near pitch ±90° roll and yaw are not separable; the convention then puts the whole turn into yaw.
   constexpr double kGimbalLock = 1.0 - 1e-6;
   if (r(0, 2) > kGimbalLock) return {0.0, std::numbers::pi / 2, std::atan2(r(1, 0), r(1, 1))};

@@ -43,7 +43,8 @@ double RewardTerms::at(std::string_view name) const {
 WalkReward::WalkReward(const RewardSettings& settings, double control_dt)
     // Allowed heading drift per step: a turn of 45° per second.
     : settings_(settings), yaw_change_margin_(std::numbers::pi / 4 * control_dt) {
-  if (settings_.yaw_change_window < 1) throw std::invalid_argument("reward.yaw_change_window must be at least 1");
+  if (settings_.yaw_change_window < 1)
+    throw std::invalid_argument("reward.yaw_change_window must be at least 1");
 }
 
 void WalkReward::Reset(const RobotState& state, const EulerAngles& angles) {
@@ -61,8 +62,9 @@ RewardTerms WalkReward::Compute(const RobotState& state, const EulerAngles& angl
   const double margin = std::max(settings_.target_velocity, kMinVelocityMargin);
   const double forward = observed_velocity.x() * std::cos(angles.pitch);
   const double upright = (1.0 + UprightCosine(state.orientation)) / 2.0;
-  v[0] = settings_.velocity_weight * NearQuadraticBound(forward, settings_.target_velocity, margin, kVelocityBoundPower) *
-         upright * upright;
+  v[0] = settings_.velocity_weight *
+         NearQuadraticBound(forward, settings_.target_velocity, margin, kVelocityBoundPower) * upright *
+         upright;
 
   double pose = 1.0;
   const JointVector deviation = state.joint_position - NominalPose();
@@ -70,13 +72,15 @@ RewardTerms WalkReward::Compute(const RobotState& state, const EulerAngles& angl
   v[1] = -settings_.pose_weight * (kPoseOffset - pose);
 
   const double torque_change = (state.joint_torque - memory_.previous_torque).norm();
-  v[2] = -settings_.smooth_torque_weight * (std::pow(torque_change, kTorqueChangePower) - kTorqueChangeOffset);
+  v[2] =
+      -settings_.smooth_torque_weight * (std::pow(torque_change, kTorqueChangePower) - kTorqueChangeOffset);
   v[3] = kRateOffset - settings_.roll_rate_weight * std::pow(std::abs(state.gyro.x()), kRatePower);
   v[4] = kRateOffset - settings_.pitch_rate_weight * std::pow(std::abs(state.gyro.y()), kRatePower);
 
   // The task's target heading is the current one (forward only), so any yaw change is drift.
   memory_.yaw_changes.push_back(std::abs(WrapAngle(memory_.previous_yaw - angles.yaw)));
-  while (static_cast<int>(memory_.yaw_changes.size()) > settings_.yaw_change_window) memory_.yaw_changes.pop_front();
+  while (static_cast<int>(memory_.yaw_changes.size()) > settings_.yaw_change_window)
+    memory_.yaw_changes.pop_front();
   const double mean_change = std::accumulate(memory_.yaw_changes.begin(), memory_.yaw_changes.end(), 0.0) /
                              static_cast<double>(memory_.yaw_changes.size());
   v[5] = settings_.yaw_change_weight * std::sqrt(static_cast<double>(settings_.yaw_change_window)) *

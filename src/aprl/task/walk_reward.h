@@ -2,11 +2,10 @@
 // heading keeping. Each term is reported by name; the reward is their plain sum (no clipping).
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <deque>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "aprl/robot/go1_constants.h"
 #include "aprl/robot/robot.h"
@@ -46,7 +45,8 @@ class WalkReward {
   // Starts an episode from the reading at reset (its torques and yaw are the first "previous" values).
   void Reset(const RobotState& state, const EulerAngles& angles);
   // The terms after one control step; `observed_velocity` is the noisy body velocity the agent sees.
-  RewardTerms Compute(const RobotState& state, const EulerAngles& angles, const Eigen::Vector3d& observed_velocity);
+  RewardTerms Compute(const RobotState& state, const EulerAngles& angles,
+                      const Eigen::Vector3d& observed_velocity);
 
   const RewardMemory& memory() const { return memory_; }
   void set_memory(const RewardMemory& memory) { memory_ = memory; }
