@@ -13,6 +13,9 @@ struct SimSettings {
   double sensor_latency = 0.0;      // s; every sensor field is this old when read (rounded to physics steps)
   double push_force_fraction = 0.05;  // push magnitude as a fraction of the body weight; 0 turns it off
   int push_interval_steps = 21;     // control steps between new push directions
+  // MuJoCo noslip passes after the main solver, as in the reference. Without them the soft feet creep
+  // apart while standing (trunk 1.5 cm lower after 5 s, calves on the ground), but steps run about 2x faster.
+  int noslip_iterations = 5;
 };
 
 }  // namespace aprl

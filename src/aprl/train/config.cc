@@ -34,6 +34,8 @@ void AddSimKeys(ConfigSchema& s, SimSettings& c) {
               "random horizontal push as a fraction of body weight; 0 = off");
   s.AddInt("sim.push_interval_steps", &c.push_interval_steps, 1, 1000000,
            "control steps between new push directions");
+  s.AddInt("sim.noslip_iterations", &c.noslip_iterations, 0, 1000,
+           "MuJoCo noslip passes; 0 is about 2x faster but lets standing feet creep");
 }
 
 void AddTaskKeys(ConfigSchema& s, TaskSettings& c) {
