@@ -7,5 +7,7 @@ namespace aprl {
 
 // Each adds one subcommand (with its options and callback) to the `aprl` application.
 void AddShowConfigCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);
+void AddEnvCheckCommand(CLI::App& app);
 
 }  // namespace aprl

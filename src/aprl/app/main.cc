@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   CLI::App app{"aprl: learning to walk with adaptive policy regularization (APRL) on the Unitree Go1"};
   app.require_subcommand(1);
   aprl::AddShowConfigCommand(app);
+  aprl::AddBenchCommand(app);
+  aprl::AddEnvCheckCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
