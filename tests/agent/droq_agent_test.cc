@@ -75,6 +75,8 @@ TEST(CriticEnsembleTest, LossGradientsMatchFiniteDifferences) {
     params.insert(params.end(), p.begin(), p.end());
   }
   testing::ExpectParameterGradientsMatch(params, loss);
+  loss();
+  testing::ExpectDirectionalDerivativeMatches(params, loss);
 }
 
 TEST(CriticEnsembleTest, EqualsTwoSeparateCritics) {
@@ -138,7 +140,11 @@ TEST(DroqAgentTest, ActorLossWithPenaltyGradientsMatchFiniteDifferences) {
   };
   loss();
   EXPECT_GT(info.penalty, 0.0f);  // the penalty is really exercised
-  testing::ExpectParameterGradientsMatch(agent.actor().network().parameters(), loss);
+  // Entry-wise within the resolution of a float loss, and exactly along the whole gradient.
+  testing::ExpectParameterGradientsMatch(agent.actor().network().parameters(), loss,
+                                         {.relative_tolerance = 5e-2, .absolute_tolerance = 1e-3});
+  loss();
+  testing::ExpectDirectionalDerivativeMatches(agent.actor().network().parameters(), loss);
 }
 
 TEST(DroqAgentTest, TemperatureLossGradient) {
@@ -160,6 +166,8 @@ TEST(DroqAgentTest, DynamicsLossGradientsMatchFiniteDifferences) {
   };
   loss();
   testing::ExpectParameterGradientsMatch(agent.dynamics().network().parameters(), loss);
+  loss();
+  testing::ExpectDirectionalDerivativeMatches(agent.dynamics().network().parameters(), loss);
   Eigen::RowVectorXf errors;
   agent.dynamics().PredictionErrors(b.observation, b.action, b.next_observation, errors);
   EXPECT_NEAR(errors.mean(), loss(), 1e-5);

@@ -1,29 +1,36 @@
 #include "aprl/nn/dropout.h"
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace aprl {
 
 Dropout::Dropout(float rate)
-    : threshold_(static_cast<uint32_t>(std::lround(rate * 65536.0f))),
-      keep_scale_(65536.0f / static_cast<float>(65536 - threshold_)) {}
+    : rate_(rate), keep_scale_(1.0f / (1.0f - rate)), inv_log_keep_(1.0 / std::log1p(-static_cast<double>(rate))) {
+  if (!(rate > 0.0f && rate < 1.0f)) throw std::invalid_argument("dropout rate must be in (0, 1)");
+}
 
-void Dropout::Forward(Eigen::MatrixXf& x, Eigen::MatrixXf& mask, Rng& rng) const {
-  mask.resize(x.rows(), x.cols());
-  float* m = mask.data();
-  const Eigen::Index n = mask.size();
-  Eigen::Index i = 0;
-  for (; i + 4 <= n; i += 4) {
-    const uint64_t bits = rng.NextU64();
-    for (int k = 0; k < 4; ++k) {
-      m[i + k] = ((bits >> (16 * k)) & 0xFFFF) < threshold_ ? 0.0f : keep_scale_;
-    }
+void Dropout::Forward(Eigen::MatrixXf& x, DropoutMask& mask, Rng& rng) const {
+  mask.dropped.clear();
+  const int64_t n = x.size();
+  // Kept elements before the next dropped one ~ Geometric(rate): floor(log U / log(1 − rate)), U in (0, 1].
+  int64_t position = -1;
+  for (;;) {
+    const double gap = std::floor(std::log(1.0 - rng.Uniform()) * inv_log_keep_);
+    if (gap >= static_cast<double>(n - position - 1)) break;
+    position += static_cast<int64_t>(gap) + 1;
+    mask.dropped.push_back(position);
   }
-  if (i < n) {
-    const uint64_t bits = rng.NextU64();
-    for (int k = 0; i < n; ++i, ++k) m[i] = ((bits >> (16 * k)) & 0xFFFF) < threshold_ ? 0.0f : keep_scale_;
-  }
-  x.array() *= mask.array();
+  x *= keep_scale_;
+  float* data = x.data();
+  for (const int64_t i : mask.dropped) data[i] = 0.0f;
+}
+
+void Dropout::Backward(Eigen::MatrixXf& dy, const DropoutMask& mask) const {
+  dy *= keep_scale_;
+  float* data = dy.data();
+  for (const int64_t i : mask.dropped) data[i] = 0.0f;
 }
 
 }  // namespace aprl

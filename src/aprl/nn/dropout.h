@@ -1,6 +1,10 @@
-// Inverted dropout: each element is kept with probability 1 − rate and scaled by 1 / (1 − rate).
-// Masks come from a caller-owned generator; one 64-bit draw decides four elements (16 bits each).
+// Inverted dropout: each element is dropped with probability `rate` and the rest scaled by 1 / (1 − rate).
+// The dropped positions are drawn by geometric skipping (one draw per dropped element, not per element),
+// which makes the DroQ critics' masks nearly free at the rate 0.01.
 #pragma once
+
+#include <cstdint>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -8,23 +12,26 @@
 
 namespace aprl {
 
+// The positions (column-major linear indices) a Forward dropped, for the matching Backward.
+struct DropoutMask {
+  std::vector<int64_t> dropped;
+};
+
 class Dropout {
  public:
-  // The rate is quantised to a multiple of 2^-16; the scale uses the quantised keep probability, so the
-  // expectation of the output is exactly the input.
   explicit Dropout(float rate);
 
-  // x ← x ⊙ mask with a fresh mask (0 or 1/keep per element), kept for Backward.
-  void Forward(Eigen::MatrixXf& x, Eigen::MatrixXf& mask, Rng& rng) const;
-  // dy ← dy ⊙ mask.
-  static void Backward(Eigen::MatrixXf& dy, const Eigen::MatrixXf& mask) { dy.array() *= mask.array(); }
+  // x ← x ⊙ m with a fresh mask m (0 at the dropped positions, 1 / (1 − rate) elsewhere).
+  void Forward(Eigen::MatrixXf& x, DropoutMask& mask, Rng& rng) const;
+  // dy ← dy ⊙ m for the mask of the matching Forward.
+  void Backward(Eigen::MatrixXf& dy, const DropoutMask& mask) const;
 
-  float rate() const { return static_cast<float>(threshold_) / 65536.0f; }
-  bool active() const { return threshold_ > 0; }
+  float rate() const { return rate_; }
 
  private:
-  uint32_t threshold_;  // an element is dropped when its 16-bit draw is below this
-  float keep_scale_;
+  float rate_;
+  float keep_scale_;       // 1 / (1 − rate)
+  double inv_log_keep_;    // 1 / log(1 − rate), turns a uniform draw into a geometric gap
 };
 
 }  // namespace aprl

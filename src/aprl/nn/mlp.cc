@@ -70,7 +70,7 @@ void Mlp::Backward(const ConstMatrixRef& x, const Eigen::MatrixXf& d_output, Mlp
     const size_t b = layer - 1;
     ReluBackward(ws.hidden[b], ws.grad);
     if (spec_.layer_norm) norms_[b].Backward(ws.x_hat[b], ws.inv_std[b], ws.grad, ws.grad, parameter_gradients);
-    if (dropout_) Dropout::Backward(ws.grad, ws.mask[b]);
+    if (dropout_) dropout_->Backward(ws.grad, ws.mask[b]);
     d = &ws.grad;
   }
 }

@@ -25,7 +25,7 @@ struct MlpSpec {
 // Everything one forward/backward pass of one batch needs; allocated on first use, reused after.
 struct MlpWorkspace {
   std::vector<Eigen::MatrixXf> hidden;      // output of each hidden block (after ReLU)
-  std::vector<Eigen::MatrixXf> mask;        // dropout masks
+  std::vector<DropoutMask> mask;            // dropout masks
   std::vector<Eigen::MatrixXf> x_hat;       // LayerNorm normalised inputs
   std::vector<Eigen::RowVectorXf> inv_std;  // LayerNorm 1/σ per column
   Eigen::MatrixXf output;                   // network output

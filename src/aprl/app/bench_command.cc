@@ -1,0 +1,106 @@
+// `aprl bench`: the learner's update throughput (1 and 2 threads) side by side with a plain PyTorch twin.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "aprl/app/commands.h"
+#include "aprl/app/config_options.h"
+#include "aprl/core/error.h"
+#include "aprl/train/update_benchmark.h"
+
+namespace aprl {
+namespace {
+
+struct BenchOptions {
+  ConfigOptions config;
+  std::vector<int> threads;
+  int repetitions = 40;
+  bool json = false;
+  bool no_torch = false;
+};
+
+nlohmann::json ToJson(const TimingSummary& t) {
+  return {{"median_ms", t.median_ms}, {"p10_ms", t.p10_ms}, {"p90_ms", t.p90_ms},
+          {"min_ms", t.min_ms},       {"max_ms", t.max_ms}, {"samples", t.samples}};
+}
+
+nlohmann::json ResultJson(const UpdateBenchmarkResult& r) {
+  nlohmann::json j;
+  const ThreadTiming* best = nullptr;
+  for (const auto& t : r.ours) {
+    j["by_threads"][std::to_string(t.threads)] = {{"env_step", ToJson(t.env_step)},
+                                                  {"critic_update", ToJson(t.critic_update)}};
+    if (t.threads == r.best_threads) best = &t;
+  }
+  j["threads"] = r.best_threads;
+  j["env_step_ms_median"] = best->env_step.median_ms;
+  j["critic_update_ms_median"] = best->critic_update.median_ms;
+  j["env_step_gflop"] = r.env_step_gflop;
+  j["gflops_achieved"] = r.env_step_gflop / (best->env_step.median_ms * 1e-3);
+  if (r.torch_env_step) {
+    j["torch_env_step_ms_median"] = r.torch_env_step->median_ms;
+    j["torch_critic_update_ms_median"] = r.torch_critic_update->median_ms;
+    j["torch_threads"] = r.torch_threads;
+    j["torch_version"] = r.torch_version;
+    j["speedup_vs_torch"] = r.torch_env_step->median_ms / best->env_step.median_ms;
+  } else {
+    j["torch_env_step_ms_median"] = nullptr;
+    j["speedup_vs_torch"] = nullptr;
+    if (!r.torch_error.empty()) j["torch_error"] = r.torch_error;
+  }
+  return j;
+}
+
+void PrintTable(const UpdateBenchmarkResult& r) {
+  std::printf("one environment step of updates = %.2f GFLOP of matrix products\n", r.env_step_gflop);
+  std::printf("%-22s %14s %14s %18s\n", "", "env step (ms)", "p10-p90", "critic update (ms)");
+  for (const auto& t : r.ours) {
+    std::printf("aprl, %d thread%s %*s %14.2f %6.1f-%-7.1f %18.3f\n", t.threads, t.threads == 1 ? "" : "s",
+                t.threads == 1 ? 7 : 6, "", t.env_step.median_ms, t.env_step.p10_ms, t.env_step.p90_ms,
+                t.critic_update.median_ms);
+  }
+  if (r.torch_env_step) {
+    std::printf("PyTorch %-6s %d thr %5s %14.2f %6.1f-%-7.1f %18.3f\n", r.torch_version.c_str(), r.torch_threads,
+                "", r.torch_env_step->median_ms, r.torch_env_step->p10_ms, r.torch_env_step->p90_ms,
+                r.torch_critic_update->median_ms);
+  } else if (!r.torch_error.empty()) {
+    std::printf("PyTorch twin: %s\n", r.torch_error.c_str());
+  }
+  const nlohmann::json j = ResultJson(r);
+  std::printf("best: %d threads, %.1f GFLOP/s", r.best_threads, j["gflops_achieved"].get<double>());
+  if (r.torch_env_step) std::printf(", %.1fx faster than PyTorch", j["speedup_vs_torch"].get<double>());
+  std::printf("\n");
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app) {
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* command = app.add_subcommand("bench", "Time the learner's updates against a plain PyTorch twin");
+  AddConfigOptions(command, &options->config);
+  command->add_option("--threads", options->threads, "thread counts to time (default 1 2)")
+      ->check(CLI::Range(1, 256));
+  command->add_option("--repetitions", options->repetitions, "timed repetitions per measurement (>= 4)")
+      ->check(CLI::Range(4, 100000));
+  command->add_flag("--json", options->json, "print one JSON object");
+  command->add_flag("--no-torch", options->no_torch, "skip the PyTorch twin");
+  command->callback([options] {
+    const Config config = LoadConfig(options->config);
+    UpdateBenchmarkSettings settings;
+    if (!options->threads.empty()) settings.threads = options->threads;
+    settings.repetitions = options->repetitions;
+    settings.torch = !options->no_torch;
+    settings.torch_script = ResolveDataPath("bench/compare/droq_torch.py");
+    const UpdateBenchmarkResult result =
+        RunUpdateBenchmark(config.agent, settings, [](const std::string& line) { std::cerr << line << "\n"; });
+    if (options->json) {
+      std::cout << ResultJson(result).dump(2) << "\n";
+    } else {
+      PrintTable(result);
+    }
+  });
+}
+
+}  // namespace aprl

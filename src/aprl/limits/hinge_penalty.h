@@ -1,0 +1,25 @@
+// The paper's soft-limit penalty on the actor: σ·Σᵢ max(0, |aᵢ| − A) for a soft limit A (Algorithm 1).
+// Zero inside the limit and linear outside, so only the excess of each dimension is pushed back.
+#pragma once
+
+#include "aprl/agent/action_penalty.h"
+
+namespace aprl {
+
+class HingePenalty : public ActionPenalty {
+ public:
+  HingePenalty(float weight, float soft_limit) : weight_(weight), soft_limit_(soft_limit) {}
+
+  void Evaluate(const Eigen::MatrixXf& actions, Eigen::RowVectorXf& penalty,
+                Eigen::MatrixXf& gradient) const override;
+
+  void set_soft_limit(float soft_limit) { soft_limit_ = soft_limit; }
+  float soft_limit() const { return soft_limit_; }
+  float weight() const { return weight_; }
+
+ private:
+  float weight_;      // σ
+  float soft_limit_;  // A
+};
+
+}  // namespace aprl
