@@ -30,19 +30,28 @@ void DroqAgent::Reinitialize() {
   temperature_.Reinitialize();
 }
 
-void DroqAgent::SampleNextActions(const TransitionBatch& batch) {
+float DroqAgent::SampleNextActionsAndUpdateDynamics(const TransitionBatch& batch) {
   // The actor does not change during the critic steps, so a' ~ π(s') for all slices is drawn up front:
-  // noise serially (one stream, independent of the thread count), the forward passes in parallel.
-  const int b = settings_.batch_size, slices = settings_.utd;
+  // noise serially (one stream, independent of the thread count), the forward passes in parallel. The
+  // dynamics step is independent of both and fills a thread's idle time here.
+  const int b = settings_.batch_size, slices = settings_.utd, last = (slices - 1) * b;
   for (auto& s : next_samples_) {
     s.noise.resize(action_dim_, b);
     actor_rng_.FillNormal(s.noise.data(), static_cast<int>(s.noise.size()));
   }
-#pragma omp parallel for num_threads(settings_.threads) schedule(static)
-  for (int k = 0; k < slices; ++k) {
-    actor_.Sample(batch.next_observation.middleCols(k * b, b), slice_workspaces_[omp_get_thread_num()],
-                  next_samples_[k]);
+  float dynamics_loss = 0;
+#pragma omp parallel for num_threads(settings_.threads) schedule(dynamic, 1)
+  for (int task = 0; task <= slices; ++task) {
+    if (task == 0) {
+      dynamics_loss = dynamics_.Update(batch.observation.middleCols(last, b), batch.action.middleCols(last, b),
+                                       batch.next_observation.middleCols(last, b));
+    } else {
+      const int k = task - 1;
+      actor_.Sample(batch.next_observation.middleCols(k * b, b), slice_workspaces_[omp_get_thread_num()],
+                    next_samples_[k]);
+    }
   }
+  return dynamics_loss;
 }
 
 UpdateInfo DroqAgent::Update(const TransitionBatch& batch, const ActionPenalty* penalty) {
@@ -52,7 +61,7 @@ UpdateInfo DroqAgent::Update(const TransitionBatch& batch, const ActionPenalty* 
                                 " transitions, got " + std::to_string(batch.size()));
   }
   UpdateInfo info;
-  SampleNextActions(batch);
+  info.dynamics_loss = SampleNextActionsAndUpdateDynamics(batch);
   const float alpha = temperature_.value();
   for (int k = 0; k < slices; ++k) {
     const CriticTargetInputs target{batch.next_observation.middleCols(k * b, b), next_samples_[k].action,
@@ -65,10 +74,7 @@ UpdateInfo DroqAgent::Update(const TransitionBatch& batch, const ActionPenalty* 
   info.q_mean = critics_.last_q_mean();
   info.critic_gradient_norm = critics_.last_gradient_norm();
 
-  const int last = (slices - 1) * b;
-  UpdateActorAndTemperature(batch.observation.middleCols(last, b), penalty, info);
-  info.dynamics_loss = dynamics_.Update(batch.observation.middleCols(last, b), batch.action.middleCols(last, b),
-                                        batch.next_observation.middleCols(last, b));
+  UpdateActorAndTemperature(batch.observation.middleCols((slices - 1) * b, b), penalty, info);
   return info;
 }
 

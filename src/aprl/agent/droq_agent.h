@@ -58,7 +58,8 @@ class DroqAgent {
   std::vector<std::pair<std::string, Rng*>> generators();
 
  private:
-  void SampleNextActions(const TransitionBatch& batch);
+  // Draws a' ~ π(s') for every critic slice and runs the dynamics step; returns the dynamics loss.
+  float SampleNextActionsAndUpdateDynamics(const TransitionBatch& batch);
   void UpdateActorAndTemperature(const ConstMatrixRef& obs, const ActionPenalty* penalty, UpdateInfo& info);
 
   AgentSettings settings_;

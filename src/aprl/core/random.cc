@@ -1,7 +1,10 @@
 #include "aprl/core/random.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include <Eigen/Core>
 
 namespace aprl {
 namespace {
@@ -53,12 +56,27 @@ double Rng::Normal() {
 }
 
 void Rng::FillNormal(float* out, int n) {
-  for (int i = 0; i < n; i += 2) {
-    const double u1 = 1.0 - Uniform();
-    const double u2 = Uniform();
-    const double r = std::sqrt(-2.0 * std::log(u1));
-    out[i] = static_cast<float>(r * std::cos(2.0 * std::numbers::pi * u2));
-    if (i + 1 < n) out[i + 1] = static_cast<float>(r * std::sin(2.0 * std::numbers::pi * u2));
+  // Box-Muller in float over blocks, so Eigen's vectorised log, sqrt, sin and cos do the work: the policy
+  // noise of one update (5120 × 12 values) would otherwise cost about a millisecond.
+  constexpr int kBlock = 256;
+  Eigen::Array<float, kBlock, 1> u1, u2;
+  for (int start = 0; start < n; start += 2 * kBlock) {
+    const int pairs = std::min(kBlock, (n - start + 1) / 2);
+    for (int i = 0; i < pairs; ++i) {
+      const uint64_t bits = NextU64();
+      // Two 24-bit uniforms per draw; u1 in (0, 1] keeps the logarithm finite.
+      u1[i] = static_cast<float>((bits >> 40) + 1) * 0x1.0p-24f;
+      u2[i] = static_cast<float>((bits >> 16) & 0xFFFFFF) * 0x1.0p-24f;
+    }
+    const auto r = (-2.0f * u1.head(pairs).log()).sqrt();
+    const auto angle = (2.0f * std::numbers::pi_v<float>) * u2.head(pairs);
+    Eigen::Array<float, kBlock, 1> c, s;
+    c.head(pairs) = r * angle.cos();
+    s.head(pairs) = r * angle.sin();
+    for (int i = 0; i < pairs; ++i) {
+      out[start + 2 * i] = c[i];
+      if (start + 2 * i + 1 < n) out[start + 2 * i + 1] = s[i];
+    }
   }
 }
 

@@ -83,6 +83,7 @@ void AddAgentKeys(ConfigSchema& s, AgentSettings& c) {
   s.AddBool("agent.critic_layer_norm", &c.critic_layer_norm, "LayerNorm in the critics");
   s.AddDouble("agent.critic_grad_clip", &c.critic_grad_clip, 0.0, kInf, "critic global-norm clip; 0 = none");
   s.AddInt("agent.replay_capacity", &c.replay_capacity, 1, 100000000, "replay buffer capacity, transitions");
+  s.AddInt("agent.threads", &c.threads, 1, 256, "worker threads of the learner");
 }
 
 }  // namespace
