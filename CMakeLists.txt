@@ -35,7 +35,10 @@ add_library(aprl_core STATIC ${APRL_CORE_SOURCES})
 target_include_directories(aprl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(aprl_core PUBLIC
   APRL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  EIGEN_DONT_PARALLELIZE)  # we parallelise across the critic ensemble, not inside products
+  EIGEN_DONT_PARALLELIZE  # we parallelise across the critic ensemble, not inside products
+  # Products of our sizes (up to 256 x 256 x 256) then pack into stack buffers instead of the heap, so an
+  # update allocates nothing (perf_notes.md, lesson 1).
+  EIGEN_STACK_ALLOCATION_LIMIT=1048576)
 target_link_libraries(aprl_core PUBLIC
   Eigen3::Eigen mujoco::mujoco tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
   OpenMP::OpenMP_CXX Threads::Threads)

@@ -21,6 +21,12 @@ DroqAgent::DroqAgent(int obs_dim, int action_dim, const AgentSettings& settings,
       next_samples_(settings.utd),
       slice_workspaces_(settings.threads) {
   Reinitialize();
+  // Any thread may sample any slice, so every per-thread workspace is sized now, not on first use inside
+  // an update (which would allocate whenever the schedule first gives a thread a slice).
+  const Eigen::MatrixXf zeros = Eigen::MatrixXf::Zero(obs_dim, settings.batch_size);
+  TanhGaussianSample sample;
+  sample.noise = Eigen::MatrixXf::Zero(action_dim, settings.batch_size);
+  for (MlpWorkspace& ws : slice_workspaces_) actor_.Sample(zeros, ws, sample);
 }
 
 void DroqAgent::Reinitialize() {

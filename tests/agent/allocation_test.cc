@@ -1,0 +1,57 @@
+// The update loop must not touch the heap once its workspaces exist (perf_notes.md: freed packing buffers
+// cost a page-fault storm). malloc is interposed here to count calls while a flag is set.
+#include <malloc.h>
+
+#include <atomic>
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/replay_buffer.h"
+#include "aprl/limits/hinge_penalty.h"
+
+extern "C" void* __libc_malloc(size_t size);
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+}  // namespace
+
+extern "C" void* malloc(size_t size) {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+
+namespace aprl {
+namespace {
+
+TEST(AllocationTest, UpdateAndSamplingDoNotAllocateAfterWarmUp) {
+  AgentSettings settings;  // the paper's sizes: 256-unit layers, batch 256, so Eigen's large-product paths run
+  settings.utd = 4;
+  settings.threads = 2;
+  DroqAgent agent(59, 12, settings, 0);
+  ReplayBuffer buffer(2000, 59, 12, 0);
+  std::vector<float> obs(59, 0.1f), action(12, 0.2f);
+  for (int i = 0; i < 2000; ++i) {
+    obs[i % 59] = static_cast<float>(i % 7);
+    buffer.Insert(obs.data(), action.data(), 1.0f, 1.0f, obs.data());
+  }
+  const HingePenalty penalty(10.0f, 0.5f);
+  TransitionBatch batch;
+  for (int i = 0; i < 2; ++i) {
+    buffer.Sample(agent.samples_per_update(), &batch);
+    agent.Update(batch, &penalty);
+  }
+  allocations = 0;
+  counting = true;
+  for (int i = 0; i < 2; ++i) {
+    buffer.Sample(agent.samples_per_update(), &batch);
+    agent.Update(batch, &penalty);
+  }
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
+}
+
+}  // namespace
+}  // namespace aprl
