@@ -6,9 +6,10 @@ Linear::Linear(int inputs, int outputs, const std::string& name)
     : weight(name + ".weight", outputs, inputs), bias(name + ".bias", outputs, 1) {}
 
 void Linear::Forward(const ConstMatrixRef& x, Eigen::MatrixXf& y) const {
+  // Starting from the bias and accumulating the product saves the product's zero fill and a bias pass.
   y.resize(outputs(), x.cols());
-  y.noalias() = weight.value * x;
-  y.colwise() += bias.value.col(0);
+  for (Eigen::Index j = 0; j < y.cols(); ++j) y.col(j) = bias.value.col(0);
+  y.noalias() += weight.value * x;
 }
 
 void Linear::ParameterGradients(const ConstMatrixRef& x, const ConstMatrixRef& dy) {
