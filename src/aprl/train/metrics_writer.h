@@ -1,0 +1,46 @@
+// The run's metrics: one CSV row per logging interval (metrics.csv, readable by pandas and spreadsheets),
+// with a fixed header, appended and flushed row by row so a crash loses at most the current interval.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace aprl {
+
+class MetricsWriter {
+ public:
+  // Opens `path` for appending; writes `columns` as the header when the file is new or empty, and checks
+  // that an existing header is the same (InputError naming the file otherwise).
+  MetricsWriter(const std::filesystem::path& path, std::vector<std::string> columns);
+
+  // Appends one row (as many values as columns; integers are printed without a decimal point).
+  void Write(const std::vector<double>& values);
+  // Cuts the file back to the header and the rows whose first column (the step) is <= step: a resumed run
+  // rewrites the rows after its checkpoint.
+  static void TruncateAfter(const std::filesystem::path& path, int64_t step);
+
+  const std::vector<std::string>& columns() const { return columns_; }
+
+ private:
+  std::vector<std::string> columns_;
+  std::ofstream out_;
+};
+
+// One line of progress: a carriage-return-updated line on a terminal, plain lines otherwise.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool terminal);
+  // Shows `text` (replacing the previous line on a terminal).
+  void Show(const std::string& text);
+  // Ends the updating line so the next output starts on a new line.
+  void Finish();
+
+ private:
+  bool terminal_;
+  bool open_ = false;
+};
+
+}  // namespace aprl
