@@ -39,7 +39,8 @@ TransitionBatch RandomBatch(int n, unsigned seed) {
 // A smooth (C¹) penalty for the gradient check: 5 Σ max(0, |a| − 0.3)².
 class QuadraticHingePenalty : public ActionPenalty {
  public:
-  void Evaluate(const Eigen::MatrixXf& a, Eigen::RowVectorXf& penalty, Eigen::MatrixXf& gradient) const override {
+  void Evaluate(const Eigen::MatrixXf&, const Eigen::MatrixXf& a, Eigen::RowVectorXf& penalty,
+                Eigen::MatrixXf& gradient) const override {
     const Eigen::ArrayXXf excess = (a.array().abs() - 0.3f).max(0.0f);
     penalty = 5.0f * excess.square().colwise().sum();
     gradient = (10.0f * excess * a.array().sign()).matrix();

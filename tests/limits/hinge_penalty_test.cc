@@ -13,7 +13,7 @@ TEST(HingePenaltyTest, PenalisesOnlyTheExcessOfEachDimension) {
       0.2f, 0.49f;
   Eigen::RowVectorXf p;
   Eigen::MatrixXf g;
-  penalty.Evaluate(a, p, g);
+  penalty.Evaluate(Eigen::MatrixXf::Zero(4, 2), a, p, g);
   EXPECT_NEAR(p[0], 10.0f * (0.2f + 0.4f), 1e-5f);
   EXPECT_FLOAT_EQ(p[1], 0.0f);  // on or inside the limit: nothing
   Eigen::MatrixXf expected(3, 2);

@@ -9,9 +9,10 @@ namespace aprl {
 class ActionPenalty {
  public:
   virtual ~ActionPenalty() = default;
-  // penalty[j] = P(actions.col(j)) and gradient.col(j) = dP/da at that column (both resized here).
-  virtual void Evaluate(const Eigen::MatrixXf& actions, Eigen::RowVectorXf& penalty,
-                        Eigen::MatrixXf& gradient) const = 0;
+  // penalty[j] = P(s_j, a_j) for the columns of observations and actions, and gradient.col(j) = dP/da
+  // there (both resized here). Soft limits ignore the observation; the safety critic needs it.
+  virtual void Evaluate(const Eigen::MatrixXf& observations, const Eigen::MatrixXf& actions,
+                        Eigen::RowVectorXf& penalty, Eigen::MatrixXf& gradient) const = 0;
 };
 
 }  // namespace aprl

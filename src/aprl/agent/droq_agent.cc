@@ -95,7 +95,8 @@ float DroqAgent::ActorGradients(const ConstMatrixRef& obs, const Eigen::MatrixXf
   critics_.MeanValueAndActionGradient(obs, actor_sample_.action, -inv_b, q_, d_action_);
   float penalty_mean = 0;
   if (penalty != nullptr) {
-    penalty->Evaluate(actor_sample_.action, penalty_, penalty_gradient_);
+    observation_ = obs;
+    penalty->Evaluate(observation_, actor_sample_.action, penalty_, penalty_gradient_);
     d_action_ += inv_b * penalty_gradient_;
     penalty_mean = penalty_.mean();
   }

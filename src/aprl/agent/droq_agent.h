@@ -77,7 +77,7 @@ class DroqAgent {
   MlpWorkspace actor_workspace_, act_workspace_;
   TanhGaussianSample actor_sample_, act_sample_;
   Eigen::RowVectorXf q_, penalty_, d_log_prob_;
-  Eigen::MatrixXf d_action_, penalty_gradient_, noise_;
+  Eigen::MatrixXf d_action_, penalty_gradient_, noise_, observation_;
 };
 
 }  // namespace aprl

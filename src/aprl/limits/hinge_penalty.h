@@ -10,7 +10,7 @@ class HingePenalty : public ActionPenalty {
  public:
   HingePenalty(float weight, float soft_limit) : weight_(weight), soft_limit_(soft_limit) {}
 
-  void Evaluate(const Eigen::MatrixXf& actions, Eigen::RowVectorXf& penalty,
+  void Evaluate(const Eigen::MatrixXf& observations, const Eigen::MatrixXf& actions, Eigen::RowVectorXf& penalty,
                 Eigen::MatrixXf& gradient) const override;
 
   void set_soft_limit(float soft_limit) { soft_limit_ = soft_limit; }
