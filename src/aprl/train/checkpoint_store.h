@@ -20,6 +20,8 @@ class CheckpointStore {
   // Calls write(folder) to fill a fresh temporary folder, records every regular file it holds in
   // manifest.json, then publishes it as step_<step> and removes all but the newest `keep` checkpoints.
   // Throws std::runtime_error naming the file on an I/O error; an existing checkpoint is never damaged.
+  // Checkpoints with a larger step than `step` are removed too: they belong to the history a resumed run
+  // left behind. Leftover temporary folders (.tmp_*) of an interrupted Save are cleared first.
   std::filesystem::path Save(int64_t step, const std::function<void(const std::filesystem::path&)>& write);
   // The newest checkpoint whose manifest and files check out; each one refused on the way (missing manifest,
   // missing or truncated file, checksum mismatch) is reported through `warn` with its path and reason.
