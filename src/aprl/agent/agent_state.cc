@@ -63,7 +63,39 @@ std::map<std::string, std::string> Shapes(DroqAgent& agent) {
           {"num_critics", std::to_string(s.num_critics)}};
 }
 
+// The networks as SaveAgentNetworks writes them: file stem and parameters.
+std::vector<std::pair<std::string, ParameterList>> Networks(DroqAgent& agent) {
+  ParameterList critics, targets;
+  for (int k = 0; k < agent.critics().size(); ++k) {
+    const ParameterList& c = agent.critics().critic(k).parameters();
+    const ParameterList& t = agent.critics().target(k).parameters();
+    critics.insert(critics.end(), c.begin(), c.end());
+    targets.insert(targets.end(), t.begin(), t.end());
+  }
+  return {{"actor", agent.actor().network().parameters()},
+          {"critics", critics},
+          {"target_critics", targets},
+          {"dynamics", agent.dynamics().network().parameters()},
+          {"temperature", {&agent.temperature().log_alpha()}}};
+}
+
 }  // namespace
+
+void SaveAgentNetworks(DroqAgent& agent, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  for (const auto& [stem, params] : Networks(agent)) {
+    TensorMap tensors;
+    AddTensors(params, "", tensors);
+    SaveSafetensors(dir / (stem + ".safetensors"), tensors, Shapes(agent));
+  }
+}
+
+void LoadAgentNetworks(DroqAgent& agent, const std::filesystem::path& dir) {
+  for (const auto& [stem, params] : Networks(agent)) {
+    const std::filesystem::path path = dir / (stem + ".safetensors");
+    ReadTensors(LoadSafetensors(path), "", params, path.string());
+  }
+}
 
 void SaveAgentWeights(DroqAgent& agent, const std::filesystem::path& path) {
   TensorMap tensors;

@@ -8,6 +8,9 @@ namespace aprl {
 // Each adds one subcommand (with its options and callback) to the `aprl` application.
 void AddShowConfigCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddTrainCommand(CLI::App& app);
+void AddResumeCommand(CLI::App& app);
+void AddEvalCommand(CLI::App& app);
 void AddEnvCheckCommand(CLI::App& app);
 
 }  // namespace aprl

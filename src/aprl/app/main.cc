@@ -11,6 +11,9 @@ int main(int argc, char** argv) {
   aprl::TuneAllocator();
   CLI::App app{"aprl: learning to walk with adaptive policy regularization (APRL) on the Unitree Go1"};
   app.require_subcommand(1);
+  aprl::AddTrainCommand(app);
+  aprl::AddResumeCommand(app);
+  aprl::AddEvalCommand(app);
   aprl::AddShowConfigCommand(app);
   aprl::AddBenchCommand(app);
   aprl::AddEnvCheckCommand(app);

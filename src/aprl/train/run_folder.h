@@ -1,0 +1,31 @@
+// A run's folder: runs/NAME/ with config.toml (the resolved config), metrics.csv, summary.json,
+// checkpoints/ and final/. Creating one refuses to overwrite an existing run unless forced.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "aprl/train/config.h"
+
+namespace aprl {
+
+inline constexpr char kRunConfigFile[] = "config.toml";
+inline constexpr char kMetricsFile[] = "metrics.csv";
+inline constexpr char kSummaryFile[] = "summary.json";
+inline constexpr char kFinalFolder[] = "final";
+
+// The default run folder: runs/<preset>_s<seed>, the preset being the config file's stem ("aprl").
+std::filesystem::path DefaultRunFolder(const std::filesystem::path& config_path, int seed);
+// Makes `dir` a fresh run folder holding config.toml. A folder that already holds a run (config.toml,
+// metrics or checkpoints) is refused with InputError unless `force`, in which case its run files are removed.
+void CreateRunFolder(const std::filesystem::path& dir, const Config& config, bool force);
+// (Re)writes the run's config.toml, e.g. when a resume extends the run.
+void WriteRunConfig(const std::filesystem::path& dir, const Config& config);
+// Sets `key` of the run's summary.json (creating the file if needed), e.g. the final evaluation.
+void AddToSummary(const std::filesystem::path& dir, const std::string& key, const nlohmann::json& value);
+// The config a run was started with; InputError naming the folder when it is not a run.
+Config LoadRunConfig(const std::filesystem::path& dir, const std::vector<std::string>& overrides = {});
+
+}  // namespace aprl

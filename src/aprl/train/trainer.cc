@@ -1,0 +1,294 @@
+#include "aprl/train/trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include "aprl/agent/agent_state.h"
+#include "aprl/core/atomic_file.h"
+#include "aprl/core/error.h"
+#include "aprl/train/run_folder.h"
+
+namespace aprl {
+namespace {
+
+constexpr char kAgentFile[] = "agent.safetensors";
+constexpr char kReplayFile[] = "replay.bin";
+constexpr char kStateFile[] = "state.json";
+constexpr int kStateFormat = 1;
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+SimSettings ResolvedSim(const Config& c) {
+  SimSettings sim = c.sim;
+  sim.scene = ResolveDataPath(sim.scene).string();
+  return sim;
+}
+
+// Joint-space distances that a = −1 / +1 reach from the nominal pose, per joint.
+Eigen::VectorXf Span(const JointVector& bound) { return (bound - NominalPose()).cwiseAbs().cast<float>(); }
+
+void CheckFinite(const UpdateInfo& info, int64_t step) {
+  const std::pair<const char*, float> values[] = {{"critic loss", info.critic_loss},
+                                                  {"actor loss", info.actor_loss},
+                                                  {"temperature", info.temperature},
+                                                  {"dynamics loss", info.dynamics_loss}};
+  for (const auto& [name, value] : values) {
+    if (!std::isfinite(value)) {
+      throw TrainingDiverged("the " + std::string(name) + " is " + std::to_string(value) + " at step " +
+                             std::to_string(step) + "; training stopped, the last good checkpoint is kept");
+    }
+  }
+}
+
+void CheckFiniteWeights(DroqAgent& agent, int64_t step) {
+  for (const ParameterList* params : {&agent.actor().network().parameters(), &agent.critics().critic(0).parameters(),
+                                      &agent.dynamics().network().parameters()}) {
+    for (const Parameter* p : *params) {
+      if (!p->value.allFinite()) {
+        throw TrainingDiverged("weight " + p->name + " is not finite at step " + std::to_string(step) +
+                               "; training stopped, the last good checkpoint is kept");
+      }
+    }
+  }
+}
+
+std::string FormatDuration(double seconds) {
+  const int s = static_cast<int>(seconds + 0.5);
+  char text[32];
+  if (s >= 3600) {
+    std::snprintf(text, sizeof(text), "%dh%02dm", s / 3600, (s / 60) % 60);
+  } else {
+    std::snprintf(text, sizeof(text), "%dm%02ds", s / 60, s % 60);
+  }
+  return text;
+}
+
+}  // namespace
+
+Trainer::Trainer(const Config& config, const std::filesystem::path& run_dir,
+                 std::function<void(const std::string&)> log, bool terminal)
+    : config_(config),
+      run_dir_(run_dir),
+      log_(std::move(log)),
+      robot_(ResolvedSim(config), config.robot, static_cast<uint64_t>(config.run.seed)),
+      task_(robot_, config.task, config.reward, config.robot.control_dt, static_cast<uint64_t>(config.run.seed)),
+      agent_(kObservationDim, kActionDim, config.agent, static_cast<uint64_t>(config.run.seed)),
+      buffer_(config.agent.replay_capacity, kObservationDim, kActionDim, static_cast<uint64_t>(config.run.seed)),
+      soft_limit_(config.limits),
+      action_limits_(config.limits, Span(task_.action_pipeline().rescale().lower()),
+                     Span(task_.action_pipeline().rescale().upper())),
+      surprise_(config.limits, kObservationDim),
+      warmup_rng_(static_cast<uint64_t>(config.run.seed), "warmup"),
+      checkpoints_(run_dir, config.train.keep_checkpoints),
+      progress_(terminal) {
+  observation_ = task_.Reset();
+}
+
+Trainer::~Trainer() = default;
+
+int64_t Trainer::ResumeFromCheckpoint() {
+  const auto latest = checkpoints_.LatestValid(log_);
+  if (latest) LoadCheckpoint(*latest);
+  // Rows after the checkpoint are rewritten by this session, identically.
+  MetricsWriter::TruncateAfter(run_dir_ / kMetricsFile, counters_.step);
+  return counters_.step;
+}
+
+Eigen::VectorXf Trainer::ChooseAction(double soft_limit) {
+  if (counters_.step < config_.train.start_training) {
+    return action_limits_.RandomAction(soft_limit, config_.train.exploration_eps, warmup_rng_);
+  }
+  return agent_.SampleAction(observation_);
+}
+
+void Trainer::Step() {
+  const double soft_limit = soft_limit_.value();
+  const Eigen::VectorXf action = action_limits_.Constrain(ChooseAction(soft_limit), soft_limit);
+  if (!action.allFinite()) {
+    throw TrainingDiverged("the policy produced a non-finite action at step " + std::to_string(counters_.step) +
+                           "; nothing was sent to the robot, the last good checkpoint is kept");
+  }
+  const StepResult result = task_.Step(action);
+  const bool fell = result.terminated;
+  buffer_.Insert(observation_.data(), action.data(), static_cast<float>(result.reward), fell ? 0.0f : 1.0f,
+                 result.observation.data());
+
+  // Algorithm 1: the regularisation is updated from the newest transition before the gradient steps. Before
+  // training starts the model has seen nothing, so its error says nothing about familiarity: no shrink then.
+  const bool learning = counters_.step >= config_.train.start_training;
+  double error = surprise_.NewestError(agent_.dynamics(), observation_, action, result.observation);
+  interval_.AddDynamicsError(error);
+  if (config_.limits.error_signal == "ema_at_falls") error = fell ? surprise_.RecentError(agent_.dynamics(), buffer_) : 0;
+  const SoftLimitEvent event = soft_limit_.Observe(learning ? error : 0.0, fell && learning, config_.agent.utd);
+  if (learning) Update();
+  if (event.reset_networks) {
+    agent_.Reinitialize();
+    log_("step " + std::to_string(counters_.step + 1) + ": networks re-initialised (calm for " +
+         std::to_string(config_.limits.reset_interval) + " gradient steps)");
+  }
+  counters_.shrinks = soft_limit_.shrinks();
+  counters_.resets = soft_limit_.resets();
+
+  interval_.AddStep(result.diagnostics.forward_velocity, result.reward_terms, soft_limit, action);
+  episode_return_ += result.reward;
+  ++episode_length_;
+  ++counters_.step;
+  if (fell || result.truncated) {
+    interval_.AddEpisode(episode_return_, episode_length_);
+    ++counters_.episodes;
+    if (fell) ++counters_.falls;
+    episode_return_ = 0;
+    episode_length_ = 0;
+    observation_ = task_.Reset();
+  } else {
+    observation_ = result.observation;
+  }
+}
+
+void Trainer::Update() {
+  buffer_.Sample(agent_.samples_per_update(), &batch_);
+  const UpdateInfo info = agent_.Update(batch_, action_limits_.Penalty(soft_limit_.value()));
+  CheckFinite(info, counters_.step);
+  interval_.AddUpdate(info);
+  ++counters_.updates;
+}
+
+bool Trainer::Run(const std::atomic<bool>& stop, int64_t pause_at) {
+  if (!metrics_writer_) metrics_writer_ = std::make_unique<MetricsWriter>(run_dir_ / kMetricsFile, IntervalMetrics::Columns());
+  session_start_ = interval_start_ = Now();
+  wall_at_session_start_ = counters_.wall_seconds;
+  steps_at_session_start_ = counters_.step;
+  const int64_t total = config_.train.steps;
+  while (counters_.step < total) {
+    if (stop.load() || (pause_at > 0 && counters_.step >= pause_at)) {
+      SaveCheckpoint();
+      progress_.Finish();
+      log_("stopped at step " + std::to_string(counters_.step) + "; continue with `aprl resume --run " +
+           run_dir_.string() + "`");
+      return false;
+    }
+    Step();
+    counters_.wall_seconds = wall_at_session_start_ + (Now() - session_start_);
+    if (counters_.step % config_.train.log_every == 0) EndInterval();
+    if (counters_.step % config_.train.checkpoint_every == 0 || counters_.step == total) SaveCheckpoint();
+    ShowProgress(false);
+  }
+  ShowProgress(true);
+  progress_.Finish();
+  Finish();
+  return true;
+}
+
+void Trainer::EndInterval() {
+  const double now = Now();
+  metrics_writer_->Write(interval_.TakeRow(counters_, now - interval_start_));
+  interval_start_ = now;
+}
+
+void Trainer::ShowProgress(bool force) {
+  const double now = Now();
+  if (!force && now - last_progress_ < 1.0) return;
+  last_progress_ = now;
+  const double elapsed = now - session_start_;
+  const double rate = elapsed > 0 ? static_cast<double>(counters_.step - steps_at_session_start_) / elapsed : 0;
+  const double eta = rate > 0 ? static_cast<double>(config_.train.steps - counters_.step) / rate : 0;
+  char text[256];
+  std::snprintf(text, sizeof(text), "step %lld/%d | %.1f steps/s | ETA %s | return %.1f | v %.2f m/s | A %.3f | falls %lld",
+                static_cast<long long>(counters_.step), config_.train.steps, rate, FormatDuration(eta).c_str(),
+                interval_.episode_return(), interval_.forward_velocity(), soft_limit_.value(),
+                static_cast<long long>(counters_.falls));
+  progress_.Show(text);
+}
+
+nlohmann::json Trainer::StateJson() const {
+  nlohmann::json s;
+  s["format"] = kStateFormat;
+  s["step"] = counters_.step;
+  s["episodes"] = counters_.episodes;
+  s["falls"] = counters_.falls;
+  s["updates"] = counters_.updates;
+  s["wall_seconds"] = counters_.wall_seconds;
+  s["episode_return"] = episode_return_;
+  s["episode_length"] = episode_length_;
+  s["observation"] = std::vector<float>(observation_.data(), observation_.data() + observation_.size());
+  s["robot"] = robot_.SaveState();
+  s["task"] = task_.SaveState();
+  s["soft_limit"] = soft_limit_.SaveState();
+  s["surprise"] = surprise_.SaveState();
+  s["interval"] = interval_.SaveState();
+  s["warmup_rng"] = warmup_rng_.state();
+  return s;
+}
+
+void Trainer::RestoreStateJson(const nlohmann::json& s, const std::string& origin) {
+  try {
+    if (s.at("format").get<int>() != kStateFormat) throw InputError(origin + ": unknown state format");
+    counters_.step = s.at("step").get<int64_t>();
+    counters_.episodes = s.at("episodes").get<int64_t>();
+    counters_.falls = s.at("falls").get<int64_t>();
+    counters_.updates = s.at("updates").get<int64_t>();
+    counters_.wall_seconds = s.at("wall_seconds").get<double>();
+    episode_return_ = s.at("episode_return").get<double>();
+    episode_length_ = s.at("episode_length").get<int>();
+    const auto obs = s.at("observation").get<std::vector<float>>();
+    observation_ = Eigen::Map<const Eigen::VectorXf>(obs.data(), static_cast<Eigen::Index>(obs.size()));
+    robot_.RestoreState(s.at("robot").get<std::vector<double>>());
+    task_.RestoreState(s.at("task").get<std::vector<double>>());
+    soft_limit_.RestoreState(s.at("soft_limit").get<std::vector<double>>());
+    surprise_.RestoreState(s.at("surprise").get<std::vector<double>>());
+    interval_.RestoreState(s.at("interval").get<std::vector<double>>());
+    warmup_rng_.set_state(s.at("warmup_rng").get<Rng::State>());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(origin + ": " + e.what());
+  } catch (const InputError& e) {
+    throw InputError(origin + ": " + e.what());
+  }
+  counters_.shrinks = soft_limit_.shrinks();
+  counters_.resets = soft_limit_.resets();
+}
+
+void Trainer::SaveCheckpoint() {
+  CheckFiniteWeights(agent_, counters_.step);
+  const std::string state = StateJson().dump();
+  checkpoints_.Save(counters_.step, [&](const std::filesystem::path& dir) {
+    SaveAgentState(agent_, dir / kAgentFile);
+    buffer_.Save(dir / kReplayFile);
+    WriteFileAtomically(dir / kStateFile, std::as_bytes(std::span(state.data(), state.size())));
+  });
+}
+
+void Trainer::LoadCheckpoint(const std::filesystem::path& checkpoint) {
+  const std::filesystem::path state_path = checkpoint / kStateFile;
+  std::ifstream in(state_path);
+  nlohmann::json state;
+  try {
+    state = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(state_path.string() + ": " + e.what());
+  }
+  LoadAgent(agent_, checkpoint / kAgentFile);
+  buffer_ = ReplayBuffer::Load(checkpoint / kReplayFile);
+  RestoreStateJson(state, state_path.string());
+  log_("resumed from " + checkpoint.string() + " at step " + std::to_string(counters_.step));
+}
+
+void Trainer::Finish() {
+  SaveAgentNetworks(agent_, run_dir_ / kFinalFolder);
+  nlohmann::json summary;
+  summary["steps"] = counters_.step;
+  summary["episodes"] = counters_.episodes;
+  summary["falls"] = counters_.falls;
+  summary["updates"] = counters_.updates;
+  summary["shrinks"] = counters_.shrinks;
+  summary["resets"] = counters_.resets;
+  summary["final_soft_limit"] = soft_limit_.value();
+  summary["wall_seconds"] = counters_.wall_seconds;
+  summary["env_steps_per_s"] = counters_.wall_seconds > 0 ? counters_.step / counters_.wall_seconds : 0;
+  const std::string text = summary.dump(2) + "\n";
+  WriteFileAtomically(run_dir_ / kSummaryFile, std::as_bytes(std::span(text.data(), text.size())));
+}
+
+}  // namespace aprl

@@ -1,0 +1,89 @@
+// The synchronous trainer of DESIGN.md §2 for the simulated Go1: one environment step, the soft limit's
+// update, one agent update per step; metrics rows, checkpoints, exact resume, and the final networks.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/replay_buffer.h"
+#include "aprl/core/random.h"
+#include "aprl/limits/action_limits.h"
+#include "aprl/limits/dynamics_surprise.h"
+#include "aprl/limits/soft_limit.h"
+#include "aprl/robot/mujoco_go1.h"
+#include "aprl/task/go1_walk_task.h"
+#include "aprl/train/checkpoint_store.h"
+#include "aprl/train/config.h"
+#include "aprl/train/interval_metrics.h"
+#include "aprl/train/metrics_writer.h"
+
+namespace aprl {
+
+// Training stopped because a loss or a weight is not finite; the last good checkpoint is kept.
+class TrainingDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Trainer {
+ public:
+  // A trainer for the run folder `run_dir` (created by CreateRunFolder) with `config`. `log` gets progress
+  // lines and notices; `terminal` chooses an updating progress line over plain lines.
+  Trainer(const Config& config, const std::filesystem::path& run_dir, std::function<void(const std::string&)> log,
+          bool terminal);
+  ~Trainer();
+
+  // Continues from the newest valid checkpoint of the run folder, if there is one; returns its step (0 when
+  // starting fresh). Refused checkpoints are reported through `log`.
+  int64_t ResumeFromCheckpoint();
+  // Trains until config.train.steps, or until `stop` becomes true or the step reaches `pause_at` (if > 0):
+  // then it checkpoints and returns false. Returns true when the run is complete (final networks and
+  // summary.json written).
+  bool Run(const std::atomic<bool>& stop, int64_t pause_at = 0);
+
+  int64_t step() const { return counters_.step; }
+  DroqAgent& agent() { return agent_; }
+
+ private:
+  void Step();
+  Eigen::VectorXf ChooseAction(double soft_limit);
+  void Update();
+  void EndInterval();
+  void SaveCheckpoint();
+  void LoadCheckpoint(const std::filesystem::path& checkpoint);
+  nlohmann::json StateJson() const;
+  void RestoreStateJson(const nlohmann::json& state, const std::string& origin);
+  void Finish();
+  void ShowProgress(bool force);
+
+  Config config_;
+  std::filesystem::path run_dir_;
+  std::function<void(const std::string&)> log_;
+  MujocoGo1 robot_;
+  Go1WalkTask task_;
+  DroqAgent agent_;
+  ReplayBuffer buffer_;
+  SoftLimit soft_limit_;
+  ActionLimits action_limits_;
+  DynamicsSurprise surprise_;
+  Rng warmup_rng_;
+  CheckpointStore checkpoints_;
+  std::unique_ptr<MetricsWriter> metrics_writer_;
+  ProgressLine progress_;
+  IntervalMetrics interval_;
+  RunCounters counters_;
+  TransitionBatch batch_;
+  Eigen::VectorXf observation_;
+  double episode_return_ = 0;
+  int episode_length_ = 0;
+  double session_start_ = 0, interval_start_ = 0, last_progress_ = 0, wall_at_session_start_ = 0;
+  int64_t steps_at_session_start_ = 0;
+};
+
+}  // namespace aprl

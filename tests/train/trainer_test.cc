@@ -1,0 +1,164 @@
+#include "aprl/train/trainer.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "aprl/core/error.h"
+#include "aprl/train/run_folder.h"
+
+namespace aprl {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A run small enough for CI: small layers, utd 2, the released code's 5 ms physics step.
+Config SmallRun(int steps) {
+  Config c = LoadConfig({}, {});
+  c.train.steps = steps;
+  c.train.start_training = 100;
+  c.train.log_every = 50;
+  c.train.checkpoint_every = 100;
+  c.train.eval_seconds = 0;
+  c.agent.utd = 2;
+  c.agent.batch_size = 32;
+  c.agent.actor_hidden = c.agent.critic_hidden = c.agent.dynamics_hidden = {32, 32};
+  c.agent.replay_capacity = 1000;
+  c.sim.physics_dt = 0.005;
+  c.limits.growth_steps = 200;
+  return c;
+}
+
+std::filesystem::path FreshDir(const std::string& name) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// metrics.csv without the timing columns (the last three), which are the only ones allowed to differ.
+std::vector<std::string> MetricsWithoutTiming(const std::filesystem::path& run) {
+  std::vector<std::string> rows;
+  std::ifstream in(run / kMetricsFile);
+  for (std::string line; std::getline(in, line);) {
+    for (int k = 0; k < 3; ++k) line = line.substr(0, line.rfind(','));
+    rows.push_back(line);
+  }
+  return rows;
+}
+
+void Log(const std::string&) {}
+
+TEST(TrainerTest, ShortRunWritesMetricsCheckpointsAndFinalNetworks) {
+  const auto dir = FreshDir("short_run");
+  const Config config = SmallRun(200);
+  CreateRunFolder(dir, config, false);
+  Trainer trainer(config, dir, Log, false);
+  std::atomic<bool> stop{false};
+  ASSERT_TRUE(trainer.Run(stop));
+  EXPECT_EQ(MetricsWithoutTiming(dir).size(), 1u + 200 / 50);  // header and one row per 50 steps
+  for (const char* name : {"actor", "critics", "target_critics", "dynamics", "temperature"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / kFinalFolder / (std::string(name) + ".safetensors"))) << name;
+  }
+  EXPECT_THAT(ReadFile(dir / kSummaryFile), HasSubstr("\"steps\": 200"));
+  EXPECT_EQ(CheckpointStore(dir).List().size(), 2u);  // steps 100 and 200, the newest two
+}
+
+TEST(TrainerTest, StoppedAndResumedRunEqualsUninterruptedRun) {
+  const Config config = SmallRun(300);
+  std::atomic<bool> stop{false};
+  const auto whole = FreshDir("whole");
+  CreateRunFolder(whole, config, false);
+  {
+    Trainer trainer(config, whole, Log, false);
+    ASSERT_TRUE(trainer.Run(stop));
+  }
+  const auto parts = FreshDir("parts");
+  CreateRunFolder(parts, config, false);
+  {
+    Trainer first(config, parts, Log, false);
+    ASSERT_FALSE(first.Run(stop, 130));  // mid-interval and between checkpoints, as a signal would
+  }
+  {
+    Trainer second(LoadRunConfig(parts), parts, Log, false);
+    EXPECT_EQ(second.ResumeFromCheckpoint(), 130);
+    ASSERT_TRUE(second.Run(stop));
+  }
+  for (const char* name : {"actor", "critics", "target_critics", "dynamics", "temperature"}) {
+    const std::string file = std::string(name) + ".safetensors";
+    EXPECT_EQ(ReadFile(whole / kFinalFolder / file), ReadFile(parts / kFinalFolder / file)) << file;
+  }
+  EXPECT_EQ(MetricsWithoutTiming(whole), MetricsWithoutTiming(parts));
+}
+
+TEST(TrainerTest, CorruptNewestCheckpointFallsBackToThePreviousOne) {
+  const auto dir = FreshDir("corrupt");
+  Config config = SmallRun(300);
+  CreateRunFolder(dir, config, false);
+  std::atomic<bool> stop{false};
+  {
+    Trainer trainer(config, dir, Log, false);
+    ASSERT_FALSE(trainer.Run(stop, 200));
+  }
+  const auto checkpoints = CheckpointStore(dir).List();
+  ASSERT_EQ(checkpoints.size(), 2u);
+  {
+    std::fstream f(checkpoints.back() / "replay.bin", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(100);
+    f.put('\x7f');
+  }
+  std::vector<std::string> notices;
+  Trainer resumed(config, dir, [&](const std::string& s) { notices.push_back(s); }, false);
+  EXPECT_EQ(resumed.ResumeFromCheckpoint(), 100);
+  ASSERT_FALSE(notices.empty());
+  EXPECT_THAT(notices.front(), HasSubstr("replay.bin"));
+}
+
+TEST(TrainerTest, NonFiniteWeightsStopTrainingAndKeepTheLastCheckpoint) {
+  const auto dir = FreshDir("diverged");
+  const Config config = SmallRun(300);
+  CreateRunFolder(dir, config, false);
+  std::atomic<bool> stop{false};
+  {
+    Trainer trainer(config, dir, Log, false);
+    ASSERT_FALSE(trainer.Run(stop, 150));
+  }
+  Trainer trainer(config, dir, Log, false);
+  ASSERT_EQ(trainer.ResumeFromCheckpoint(), 150);
+  trainer.agent().actor().network().parameters()[0]->value(0, 0) = std::numeric_limits<float>::quiet_NaN();
+  try {
+    trainer.Run(stop);
+    FAIL() << "a NaN weight must stop training";
+  } catch (const TrainingDiverged& e) {
+    EXPECT_THAT(e.what(), HasSubstr("non-finite action"));
+  }
+  const auto latest = CheckpointStore(dir).LatestValid(Log);
+  ASSERT_TRUE(latest.has_value());
+  EXPECT_EQ(CheckpointStore::StepOf(*latest), 150);
+}
+
+TEST(RunFolderTest, ExistingRunIsRefusedUnlessForced) {
+  const auto dir = FreshDir("existing");
+  const Config config = SmallRun(100);
+  CreateRunFolder(dir, config, false);
+  try {
+    CreateRunFolder(dir, config, false);
+    FAIL() << "an existing run must be refused";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("already holds a run"));
+    EXPECT_THAT(e.what(), HasSubstr("--force"));
+  }
+  EXPECT_NO_THROW(CreateRunFolder(dir, config, true));
+  EXPECT_EQ(ConfigToToml(LoadRunConfig(dir)), ConfigToToml(config));
+}
+
+}  // namespace
+}  // namespace aprl
