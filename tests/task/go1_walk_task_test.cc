@@ -85,6 +85,17 @@ TEST(Go1WalkTaskTest, RewardIsSumOfNamedTerms) {
   EXPECT_GT(r.reward_terms.at("velocity"), 25.0);  // 1.5 m/s forward plus noise
 }
 
+TEST(Go1WalkTaskTest, ActionCostSeesThePolicyAction) {
+  FakeRobot robot;
+  RewardSettings reward;
+  reward.action_cost_weight = 0.5;
+  Go1WalkTask task(robot, TaskSettings{}, reward, 0.05, 1);
+  task.Reset();
+  const StepResult r = task.Step(Constant(0.5f));
+  EXPECT_NEAR(r.reward_terms.at("action_cost"), -0.5 * kActionDim * 0.25, 1e-6);
+  EXPECT_DOUBLE_EQ(r.reward, r.reward_terms.total());
+}
+
 TEST(Go1WalkTaskTest, FallTerminates) {
   FakeRobot robot;
   Go1WalkTask task(robot, TaskSettings{}, RewardSettings{}, 0.05, 1);

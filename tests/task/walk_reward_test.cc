@@ -13,6 +13,9 @@ namespace {
 
 constexpr double kDt = 0.05;
 
+// The policy action of the step: zero unless a test is about the action cost.
+const Eigen::VectorXf kZeroAction = Eigen::VectorXf::Zero(kNumJoints);
+
 // The robot standing level in the nominal pose, at rest.
 RobotState Standing() {
   RobotState s;
@@ -26,7 +29,7 @@ RewardTerms ComputeOnce(const RobotState& state, const Eigen::Vector3d& velocity
                         const RobotState& at_reset) {
   WalkReward reward(RewardSettings{}, kDt);
   reward.Reset(at_reset, EulerXYZ(at_reset.orientation));
-  return reward.Compute(state, EulerXYZ(state.orientation), velocity);
+  return reward.Compute(state, EulerXYZ(state.orientation), velocity, kZeroAction);
 }
 
 TEST(RewardFunctionsTest, NearQuadraticBoundShape) {
@@ -63,7 +66,36 @@ TEST(WalkRewardTest, WalkingAtTargetSpeedInNominalPose) {
   EXPECT_DOUBLE_EQ(t.at("roll_rate"), 0.5);
   EXPECT_DOUBLE_EQ(t.at("pitch_rate"), 0.5);
   EXPECT_NEAR(t.at("yaw_change"), 4.0 * (0.1 + 1.5) * 1.1, 1e-12);
+  EXPECT_DOUBLE_EQ(t.at("action_cost"), 0.0);  // off by default
   EXPECT_NEAR(t.total(), 30 + 0.8 + 0.75 + 1.0 + 7.04, 1e-12);
+}
+
+TEST(WalkRewardTest, ActionCostIsMinusWeightTimesSquaredNormOfClippedAction) {
+  RewardSettings settings;
+  settings.action_cost_weight = 0.5;
+  WalkReward reward(settings, kDt);
+  const RobotState s = Standing();
+  reward.Reset(s, EulerXYZ(s.orientation));
+  Eigen::VectorXf a = Eigen::VectorXf::Zero(kNumJoints);
+  a[0] = 0.5f;
+  a[3] = -0.25f;
+  a[7] = 2.0f;  // executed as 1
+  const RewardTerms t = reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero(), a);
+  EXPECT_NEAR(t.at("action_cost"), -0.5 * (0.25 + 0.0625 + 1.0), 1e-7);
+  // The total still is the plain sum of the terms.
+  double sum = 0;
+  for (double v : t.values) sum += v;
+  EXPECT_DOUBLE_EQ(t.total(), sum);
+  // The default weight leaves the reward unchanged whatever the action.
+  WalkReward plain(RewardSettings{}, kDt);
+  plain.Reset(s, EulerXYZ(s.orientation));
+  EXPECT_DOUBLE_EQ(plain.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero(), a).at("action_cost"),
+                   0.0);
+}
+
+TEST(WalkRewardTest, TermNamesEndWithActionCost) {
+  EXPECT_EQ(kNumRewardTerms, 7);
+  EXPECT_EQ(kRewardTermNames.back(), "action_cost");
 }
 
 TEST(WalkRewardTest, VelocityTermFollowsPitchAndUprightness) {
@@ -96,11 +128,13 @@ TEST(WalkRewardTest, SmoothTorqueComparesWithPreviousStep) {
   s.joint_torque[4] = 6.0;  // |Δτ| = 4
   WalkReward reward(RewardSettings{}, kDt);
   reward.Reset(at_reset, EulerXYZ(at_reset.orientation));
-  EXPECT_NEAR(reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero()).at("smooth_torque"),
-              0.75 - 0.005 * 8.0, 1e-12);
+  EXPECT_NEAR(
+      reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero(), kZeroAction).at("smooth_torque"),
+      0.75 - 0.005 * 8.0, 1e-12);
   // Same torque again: no change.
-  EXPECT_DOUBLE_EQ(reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero()).at("smooth_torque"),
-                   0.75);
+  EXPECT_DOUBLE_EQ(
+      reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero(), kZeroAction).at("smooth_torque"),
+      0.75);
 }
 
 TEST(WalkRewardTest, AngularRates) {
@@ -135,8 +169,9 @@ TEST(WalkRewardTest, YawChangeWindowAverages) {
   RobotState s = Standing();
   reward.Reset(s, EulerXYZ(s.orientation));
   s.orientation = YawQuaternion(margin);
-  reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero());  // changes: [margin]
-  const double second = reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero()).at("yaw_change");
+  reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero(), kZeroAction);  // changes: [margin]
+  const double second =
+      reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d::Zero(), kZeroAction).at("yaw_change");
   // Changes [margin, 0]: mean margin / 2; the window's √N scales the weight.
   EXPECT_NEAR(second, 4 * std::sqrt(2.0) * 0.1 * (1.0 - 0.9 * std::pow(0.5, 1.6) + 0.1), 1e-12);
 }
@@ -150,7 +185,7 @@ TEST(WalkRewardTest, StandingStillWithVelocityNoiseGivesAboutThreePointThree) {
   constexpr int kSteps = 4000;
   for (int i = 0; i < kSteps; ++i) {
     const Eigen::Vector3d noise(0.05 * rng.Normal(), 0.05 * rng.Normal(), 0.05 * rng.Normal());
-    sum += reward.Compute(s, EulerXYZ(s.orientation), noise).total();
+    sum += reward.Compute(s, EulerXYZ(s.orientation), noise, kZeroAction).total();
   }
   // 0.8 + 0.75 + 1.0 + 4·(0.1 + E|v| ≈ 0.08)·1.1 ≈ 3.34, plus ≈ 0.24 from the velocity term, whose bound is
   // steeper for positive than for negative noise.

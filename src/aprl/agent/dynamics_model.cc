@@ -46,6 +46,15 @@ void DynamicsModel::PredictionErrors(const ConstMatrixRef& obs, const ConstMatri
   errors = residual_.array().square().colwise().mean();
 }
 
+void DynamicsModel::PredictionResiduals(const ConstMatrixRef& obs, const ConstMatrixRef& action,
+                                       const ConstMatrixRef& next_obs, DynamicsWorkspace& ws) const {
+  ws.input.resize(obs_dim_ + action_dim_, obs.cols());
+  ws.input.topRows(obs_dim_) = obs;
+  ws.input.bottomRows(action_dim_) = action;
+  network_.Forward(ws.input, ws.mlp, nullptr);
+  ws.residual = ws.mlp.output - (next_obs - obs);
+}
+
 Eigen::MatrixXf DynamicsModel::Predict(const ConstMatrixRef& obs, const ConstMatrixRef& action) {
   Forward(obs, action);
   return obs + workspace_.output;

@@ -2,18 +2,19 @@
 // Zero inside the limit and linear outside, so only the excess of each dimension is pushed back.
 #pragma once
 
-#include "aprl/agent/action_penalty.h"
+#include "aprl/limits/soft_limit_penalty.h"
 
 namespace aprl {
 
-class HingePenalty : public ActionPenalty {
+class HingePenalty : public SoftLimitPenalty {
  public:
   HingePenalty(float weight, float soft_limit) : weight_(weight), soft_limit_(soft_limit) {}
 
-  void Evaluate(const Eigen::MatrixXf& observations, const Eigen::MatrixXf& actions, Eigen::RowVectorXf& penalty,
-                Eigen::MatrixXf& gradient) const override;
+  // Gradient σ·sign(aᵢ) where |aᵢ| > A, else 0 (the kink at |aᵢ| = A takes the inside value).
+  void Evaluate(const Eigen::MatrixXf& observations, const Eigen::MatrixXf& actions,
+                Eigen::RowVectorXf& penalty, Eigen::MatrixXf& gradient) const override;
 
-  void set_soft_limit(float soft_limit) { soft_limit_ = soft_limit; }
+  void set_soft_limit(float soft_limit) override { soft_limit_ = soft_limit; }
   float soft_limit() const { return soft_limit_; }
   float weight() const { return weight_; }
 

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <array>
-#include <cstdint>
 #include <string>
 
 namespace aprl {
@@ -13,24 +12,25 @@ struct LimitsSettings {
   // clipped at ±A before execution (hard_constraint); "box" = actions clipped to the nominal pose ±
   // restricted_range in joint space (restricted); "none" = full range, no penalty (no_reg and the baselines).
   std::string mode = "soft";
-  double start = 0.35;               // A_start (the released code's value; the paper gives none)
-  double end = 0.6;                  // A_end
-  int growth_steps = 30000;          // N: environment steps from A_start to A_end
-  bool adaptive = true;              // shrink on surprise (false: non_adaptive, constant growth only)
+  double start = 0.35;       // A_start (the released code's value; the paper gives none)
+  double end = 0.6;          // A_end
+  int growth_steps = 30000;  // N: environment steps from A_start to A_end
+  bool adaptive = true;      // shrink on surprise (false: non_adaptive, constant growth only)
   // The surprise signal: "newest" = squared error of the newest transition (Algorithm 1); "ema_at_falls" =
   // the released code's EMA (factor 0.5) of the error over the latest 256 transitions, checked at falls.
   std::string error_signal = "newest";
   // Per-dimension scale of the squared error: "none", or "observation_std" = each dimension divided by the
   // running standard deviation of that observation dimension (torques and angles then weigh alike).
   std::string error_normalization = "none";
-  double shrink_threshold = 1.5;     // Δ_M
-  double shrink_factor = 0.9;        // on surprise growth restarts from factor · A (Algorithm 1 line 11)
-  bool restart_from_start = false;   // the released code restarts from A_start instead
-  int64_t reset_interval = 800000;   // ∇_M: networks re-initialised when steps since the last shrink × utd
-                                     // exceed this; 0 = never
-  std::string penalty = "hinge";     // "hinge" = σ Σ max(0, |aᵢ| − A) (paper); "gated_l1" = σ ‖a‖₁ when any
-                                     // |aᵢ| > A (released code)
-  double penalty_weight = 10.0;      // σ
+  double shrink_threshold = 1.5;    // Δ_M
+  double shrink_factor = 0.9;       // on surprise growth restarts from factor · A (Algorithm 1 line 11)
+  bool restart_from_start = false;  // the released code restarts from A_start instead
+  int reset_interval = 800000;      // ∇_M: networks re-initialised when steps since the last shrink (or
+                                    // reset) × utd exceed this; 0 = never. 800 000 / utd 20 = 40 000 calm
+                                    // steps, the paper's reset at 40k steps
+  std::string penalty = "hinge";  // "hinge" = σ Σ max(0, |aᵢ| − A) (paper); "gated_l1" = σ ‖a‖₁ when any
+                                  // |aᵢ| > A (released code)
+  double penalty_weight = 10.0;                              // σ
   std::array<double, 3> restricted_range = {0.2, 0.4, 0.4};  // rad around the nominal pose (hip, thigh, calf)
 };
 

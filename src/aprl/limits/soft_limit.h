@@ -13,30 +13,63 @@ namespace aprl {
 struct SoftLimitEvent {
   bool shrunk = false;          // the limit was shrunk (surprise)
   bool reset_networks = false;  // the caller must re-initialise actor, critics, dynamics model, temperature
+  // A_curr of Algorithm 1 line 8 for this step: the limit of this step's updates (the actor's penalty).
+  // It is computed before the shrink and reset rules, exactly as in the pseudocode.
+  double soft_limit = 0;
 };
 
+// One Observe call per environment step, after the step's transition is stored (Algorithm 1 line 4) and
+// before the step's updates (lines 13-17). Its order, line by line ("newest" signal):
+//   1. i ← i + 1                                   (line 6)
+//   2. α ← clip(i / N, 0, 1)                       (line 7)
+//   3. A_curr ← α·A_end + (1 − α)·A_i              (line 8)   → event.soft_limit
+//   4. if adaptive and Δ ≥ Δ_M:                    (lines 9-10)
+//        i ← 0, A_i ← shrink_factor·A_curr (A_start with restart_from_start), shrinks += 1   (line 11)
+//   5. if ∇_M > 0 and i·rr > ∇_M:                  (lines 19-20)
+//        reset_networks, i ← 0, resets += 1 (A_i is kept, so growth restarts from A_i)
+// The updates never change i, so deciding the reset (step 5) before them gives the paper's answer; the
+// caller re-initialises the networks after this step's updates, where line 20 stands.
+// The "ema_at_falls" signal (the released code, spec §6.8) replaces step 4: only when the step ended in a
+// fall, ema ← Δ if unset, else 0.5·Δ + 0.5·ema; if ema > Δ_M: i ← 0, A_i as in step 4, ema unset. Δ is then
+// the mean error over the latest transitions (DynamicsSurprise::RecentError), read only at falls.
+// value() is A from the current (i, A_i): A_start before the first step, event.soft_limit after a calm step,
+// and A_i, where growth restarts, after a shrink or a reset. It is the limit for the next action taken
+// (the warm-up's random scaling, the hard clip), which Algorithm 1 collects before line 6 increments i.
 class SoftLimit {
  public:
+  // Throws std::invalid_argument for settings outside their documented ranges.
   explicit SoftLimit(const LimitsSettings& settings);
 
   // The current limit A.
   double value() const;
-  // One environment step: `dynamics_error` is the surprise signal of the newest transition (already
-  // normalised as configured), `fell` whether it ended in a fall, `updates_per_step` the utd ratio (for the
-  // reset rule). Advances the growth counter, applies the shrink and reset rules of the configured variant.
+  // One environment step: `dynamics_error` is the surprise signal (already normalised as configured): the
+  // newest transition's error for "newest", the recent mean at falls for "ema_at_falls" (ignored when
+  // `fell` is false). `fell` is whether the step ended in a fall, `updates_per_step` the utd ratio rr.
   SoftLimitEvent Observe(double dynamics_error, bool fell, int updates_per_step);
 
   int64_t shrinks() const { return shrinks_; }
   int64_t resets() const { return resets_; }
-  // Every mutable value, for checkpoints; RestoreState throws InputError for a state of another layout.
+  int64_t counter() const { return counter_; }           // i
+  double growth_start() const { return growth_start_; }  // A_i
+  // The released code's EMA; meaningful only while ema_set().
+  double ema() const { return ema_; }
+  bool ema_set() const { return ema_set_; }
+
+  // Every mutable value, for checkpoints, layout version first; RestoreState throws InputError for a state
+  // of another layout.
   std::vector<double> SaveState() const;
   void RestoreState(const std::vector<double>& state);
 
  private:
+  // A for counter i from the current A_i (line 7-8).
+  double LimitAt(int64_t i) const;
+  // Restarts growth after a surprise (line 11).
+  void Shrink(double current);
+
   LimitsSettings settings_;
-  int64_t counter_ = 0;        // i of Algorithm 1: steps since the growth (re)started
-  double growth_start_;        // A_i
-  double ema_ = 0;             // released code's EMA of the error at falls
+  int64_t counter_ = 0;  // i of Algorithm 1: steps since the growth (re)started
+  double growth_start_;  // A_i
+  double ema_ = 0;       // released code's EMA of the error at falls
   bool ema_set_ = false;
   int64_t shrinks_ = 0, resets_ = 0;
 };

@@ -87,7 +87,7 @@ StepResult Go1WalkTask::Step(const Eigen::Ref<const Eigen::VectorXf>& action) {
   const Eigen::Vector3d observed_velocity = ObservedVelocity(robot_state_);
 
   StepResult result;
-  result.reward_terms = reward_.Compute(robot_state_, angles, observed_velocity);
+  result.reward_terms = reward_.Compute(robot_state_, angles, observed_velocity, action);
   result.reward = result.reward_terms.total();
   result.terminated = IsFall(angles, settings_);
   result.truncated =

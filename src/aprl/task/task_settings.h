@@ -24,6 +24,8 @@ struct RewardSettings {
   double pitch_rate_weight = 0.4;     // 0.5 - w·|ω_y|^1.4
   double yaw_change_weight = 4.0;     // w·√N·(0.1 + |v|)·h(mean yaw change over the last N steps)
   int yaw_change_window = 1;          // N, control steps averaged by the yaw-change term
+  // −w·‖a‖² of the policy action: the reward_reg baseline's control cost; 0 leaves the paper's reward.
+  double action_cost_weight = 0.0;
 };
 
 }  // namespace aprl

@@ -54,7 +54,8 @@ void WalkReward::Reset(const RobotState& state, const EulerAngles& angles) {
 }
 
 RewardTerms WalkReward::Compute(const RobotState& state, const EulerAngles& angles,
-                                const Eigen::Vector3d& observed_velocity) {
+                                const Eigen::Vector3d& observed_velocity,
+                                const Eigen::Ref<const Eigen::VectorXf>& action) {
   RewardTerms terms;
   auto& v = terms.values;
 
@@ -85,6 +86,9 @@ RewardTerms WalkReward::Compute(const RobotState& state, const EulerAngles& angl
                              static_cast<double>(memory_.yaw_changes.size());
   v[5] = settings_.yaw_change_weight * std::sqrt(static_cast<double>(settings_.yaw_change_window)) *
          (kYawChangeSpeedOffset + observed_velocity.norm()) * YawChangeScore(mean_change, yaw_change_margin_);
+
+  // The reward_reg baseline's control cost (DESIGN.md §4), on the action as executed.
+  v[6] = -settings_.action_cost_weight * action.cwiseMax(-1.0f).cwiseMin(1.0f).cast<double>().squaredNorm();
 
   memory_.previous_torque = state.joint_torque;
   memory_.previous_yaw = angles.yaw;

@@ -1,5 +1,6 @@
 // The walking reward of spec §4: forward speed × uprightness, pose, smooth torque, roll and pitch rates and
-// heading keeping. Each term is reported by name; the reward is their plain sum (no clipping).
+// heading keeping, plus an optional quadratic action cost. Each term is reported by name; the reward is their
+// plain sum (no clipping).
 #pragma once
 
 #include <Eigen/Core>
@@ -14,9 +15,9 @@
 
 namespace aprl {
 
-inline constexpr int kNumRewardTerms = 6;
+inline constexpr int kNumRewardTerms = 7;
 inline constexpr std::array<std::string_view, kNumRewardTerms> kRewardTermNames = {
-    "velocity", "pose", "smooth_torque", "roll_rate", "pitch_rate", "yaw_change"};
+    "velocity", "pose", "smooth_torque", "roll_rate", "pitch_rate", "yaw_change", "action_cost"};
 
 // Per-joint-type tolerance around the nominal pose before the pose term starts to drop (hip, thigh, calf).
 inline constexpr std::array<double, 3> kPoseMargin = {0.2, 0.4, 0.4};  // rad
@@ -44,9 +45,11 @@ class WalkReward {
 
   // Starts an episode from the reading at reset (its torques and yaw are the first "previous" values).
   void Reset(const RobotState& state, const EulerAngles& angles);
-  // The terms after one control step; `observed_velocity` is the noisy body velocity the agent sees.
+  // The terms after one control step; `observed_velocity` is the noisy body velocity the agent sees and
+  // `action` the policy action of the step (clipped to [−1, 1] for the action cost, as the task executes it).
   RewardTerms Compute(const RobotState& state, const EulerAngles& angles,
-                      const Eigen::Vector3d& observed_velocity);
+                      const Eigen::Vector3d& observed_velocity,
+                      const Eigen::Ref<const Eigen::VectorXf>& action);
 
   const RewardMemory& memory() const { return memory_; }
   void set_memory(const RewardMemory& memory) { memory_ = memory; }

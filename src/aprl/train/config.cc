@@ -62,6 +62,8 @@ void AddRewardKeys(ConfigSchema& s, RewardSettings& c) {
   s.AddDouble("reward.yaw_change_weight", &c.yaw_change_weight, 0.0, 100.0, "heading-keeping term");
   s.AddInt("reward.yaw_change_window", &c.yaw_change_window, 1, 1000,
            "control steps averaged by the heading-keeping term");
+  s.AddDouble("reward.action_cost_weight", &c.action_cost_weight, 0.0, 1000.0,
+              "quadratic action cost −w·‖a‖² (reward_reg preset); 0 = off");
 }
 
 void AddAgentKeys(ConfigSchema& s, AgentSettings& c) {
@@ -86,6 +88,58 @@ void AddAgentKeys(ConfigSchema& s, AgentSettings& c) {
   s.AddInt("agent.threads", &c.threads, 1, 256, "worker threads of the learner");
 }
 
+void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
+  s.AddString("limits.mode", &c.mode, {"soft", "hard", "box", "none"},
+              "soft (actor penalty at A), hard (clip at ±A), box (clip to nominal ± restricted_range), none");
+  s.AddDouble("limits.start", &c.start, 0.0, 1.0, "A_start, the soft limit when growth begins, in (0, 1]");
+  s.AddDouble("limits.end", &c.end, 0.0, 1.0, "A_end, the soft limit when growth is complete, in (0, 1]");
+  s.AddInt("limits.growth_steps", &c.growth_steps, 1, std::numeric_limits<int>::max(),
+           "N, environment steps from A_start to A_end");
+  s.AddBool("limits.adaptive", &c.adaptive, "shrink the limit on dynamics-model surprise");
+  s.AddString("limits.error_signal", &c.error_signal, {"newest", "ema_at_falls"},
+              "newest transition's error (paper) or EMA of the recent-256 error at falls (released code)");
+  s.AddString("limits.error_normalization", &c.error_normalization, {"none", "observation_std"},
+              "scale of each dimension's squared error: none, or the running std of the observation");
+  s.AddDouble("limits.shrink_threshold", &c.shrink_threshold, 0.0, kInf,
+              "Δ_M, surprise that shrinks the limit");
+  s.AddDouble("limits.shrink_factor", &c.shrink_factor, 0.0, 1.0,
+              "on surprise growth restarts from this × A");
+  s.AddBool("limits.restart_from_start", &c.restart_from_start,
+            "on surprise restart growth from A_start instead (released code)");
+  s.AddInt("limits.reset_interval", &c.reset_interval, 0, std::numeric_limits<int>::max(),
+           "∇_M: reset the networks when steps since a shrink × utd exceed it; 0 = never");
+  s.AddString("limits.penalty", &c.penalty, {"hinge", "gated_l1"},
+              "hinge σ Σ max(0, |aᵢ| − A) (paper) or gated_l1 σ ‖a‖₁ if any |aᵢ| > A (released code)");
+  s.AddDouble("limits.penalty_weight", &c.penalty_weight, 0.0, 1e6, "σ, weight of the actor penalty");
+  s.AddDoubleArray3("limits.restricted_range", &c.restricted_range, 0.0, 3.2,
+                    "box mode: rad around the nominal pose of hip, thigh, calf");
+}
+
+// Relations between limits keys (and with agent.utd); each message names the keys and the way out.
+void ValidateLimits(const Config& config) {
+  const LimitsSettings& l = config.limits;
+  if (!(l.start > 0.0)) {
+    throw InputError("limits.start = " + std::to_string(l.start) +
+                     " must be above 0: the policy needs some range to start from (default 0.35)");
+  }
+  if (!(l.end > 0.0)) {
+    throw InputError("limits.end = " + std::to_string(l.end) + " must be above 0 (default 0.6)");
+  }
+  if (l.start > l.end) {
+    throw InputError("limits.start = " + std::to_string(l.start) + " exceeds limits.end = " +
+                     std::to_string(l.end) +
+                     ": the soft limit grows from start to end; swap or equalise them");
+  }
+  if (!(l.shrink_factor > 0.0)) {
+    throw InputError("limits.shrink_factor must be above 0 (default 0.9): growth restarts from it × A");
+  }
+  if (l.reset_interval > 0 && l.reset_interval < config.agent.utd) {
+    throw InputError("limits.reset_interval = " + std::to_string(l.reset_interval) +
+                     " is below agent.utd = " + std::to_string(config.agent.utd) +
+                     ": the networks would be re-initialised every step; raise it, or 0 turns resets off");
+  }
+}
+
 }  // namespace
 
 ConfigSchema BuildSchema(Config& config) {
@@ -96,6 +150,7 @@ ConfigSchema BuildSchema(Config& config) {
   AddTaskKeys(schema, config.task);
   AddRewardKeys(schema, config.reward);
   AddAgentKeys(schema, config.agent);
+  AddLimitsKeys(schema, config.limits);
   return schema;
 }
 
@@ -148,6 +203,7 @@ void ValidateConfig(const Config& config) {
                      " must be below the Nyquist frequency 1 / (2 robot.control_dt) = " +
                      std::to_string(0.5 / config.robot.control_dt) + " Hz; 0 turns the filter off");
   }
+  ValidateLimits(config);
 }
 
 std::string ConfigToToml(const Config& config) {

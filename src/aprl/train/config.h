@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "aprl/agent/agent_settings.h"
+#include "aprl/limits/limits_settings.h"
 #include "aprl/robot/robot.h"
 #include "aprl/robot/sim_settings.h"
 #include "aprl/task/task_settings.h"
@@ -26,6 +27,7 @@ struct Config {
   TaskSettings task;
   RewardSettings reward;
   AgentSettings agent;
+  LimitsSettings limits;
 };
 
 // The key table bound to `config`'s fields (the schema holds pointers into it).

@@ -1,0 +1,110 @@
+#include "aprl/limits/soft_limit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "aprl/core/error.h"
+
+namespace aprl {
+namespace {
+
+// Bumped whenever SaveState's layout changes, so an old checkpoint is refused instead of misread.
+constexpr double kStateLayoutVersion = 1;
+constexpr size_t kStateSize = 7;
+constexpr double kEmaFactor = 0.5;  // weight of the newest error in the released code's EMA
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("limits: " + what);
+}
+
+}  // namespace
+
+SoftLimit::SoftLimit(const LimitsSettings& settings) : settings_(settings), growth_start_(settings.start) {
+  Require(settings.start > 0 && settings.start <= 1, "start must be in (0, 1]");
+  Require(settings.end > 0 && settings.end <= 1, "end must be in (0, 1]");
+  Require(settings.growth_steps >= 1, "growth_steps must be at least 1");
+  Require(settings.shrink_factor > 0 && settings.shrink_factor <= 1, "shrink_factor must be in (0, 1]");
+  Require(settings.shrink_threshold >= 0, "shrink_threshold must be at least 0");
+  Require(settings.reset_interval >= 0, "reset_interval must be at least 0");
+  Require(settings.error_signal == "newest" || settings.error_signal == "ema_at_falls",
+          "error_signal must be \"newest\" or \"ema_at_falls\", got \"" + settings.error_signal + "\"");
+}
+
+double SoftLimit::LimitAt(int64_t i) const {
+  const double alpha = std::clamp(static_cast<double>(i) / settings_.growth_steps, 0.0, 1.0);
+  return alpha * settings_.end + (1.0 - alpha) * growth_start_;
+}
+
+double SoftLimit::value() const { return LimitAt(counter_); }
+
+void SoftLimit::Shrink(double current) {
+  counter_ = 0;
+  // The released code's max(A_start, 0.5·A) is A_start for every A ≤ 2·A_start, which its settings ensure.
+  growth_start_ = settings_.restart_from_start ? settings_.start : settings_.shrink_factor * current;
+  ++shrinks_;
+}
+
+SoftLimitEvent SoftLimit::Observe(double dynamics_error, bool fell, int updates_per_step) {
+  SoftLimitEvent event;
+  ++counter_;
+  event.soft_limit = LimitAt(counter_);
+  if (settings_.adaptive) {
+    if (settings_.error_signal == "newest") {
+      // ≥ as in line 10; a NaN error (a diverged model) compares false and does not shrink.
+      if (dynamics_error >= settings_.shrink_threshold) {
+        Shrink(event.soft_limit);
+        event.shrunk = true;
+      }
+    } else if (fell) {
+      ema_ = ema_set_ ? kEmaFactor * dynamics_error + (1.0 - kEmaFactor) * ema_ : dynamics_error;
+      ema_set_ = true;
+      if (ema_ > settings_.shrink_threshold) {  // strict, as coded
+        Shrink(event.soft_limit);
+        ema_set_ = false;
+        ema_ = 0;
+        event.shrunk = true;
+      }
+    }
+  }
+  if (settings_.reset_interval > 0 &&
+      counter_ * static_cast<int64_t>(updates_per_step) > static_cast<int64_t>(settings_.reset_interval)) {
+    event.reset_networks = true;
+    counter_ = 0;
+    ++resets_;
+  }
+  return event;
+}
+
+std::vector<double> SoftLimit::SaveState() const {
+  // Counters stay below 2^53, so doubles hold them exactly.
+  return {
+      kStateLayoutVersion,           static_cast<double>(counter_), growth_start_, ema_, ema_set_ ? 1.0 : 0.0,
+      static_cast<double>(shrinks_), static_cast<double>(resets_)};
+}
+
+void SoftLimit::RestoreState(const std::vector<double>& state) {
+  if (state.empty() || state[0] != kStateLayoutVersion) {
+    throw InputError("soft limit state has layout version " +
+                     (state.empty() ? std::string("(none)") : std::to_string(state[0])) + ", expected " +
+                     std::to_string(static_cast<int>(kStateLayoutVersion)) +
+                     "; the checkpoint was written by another version of aprl");
+  }
+  if (state.size() != kStateSize) {
+    throw InputError("soft limit state has " + std::to_string(state.size()) + " values, expected " +
+                     std::to_string(kStateSize) + "; the checkpoint is damaged");
+  }
+  const double growth_start = state[2];
+  if (!(state[1] >= 0) || !(growth_start >= 0 && growth_start <= 1) || !(state[5] >= 0) || !(state[6] >= 0)) {
+    throw InputError("soft limit state holds values out of range; the checkpoint is damaged");
+  }
+  counter_ = static_cast<int64_t>(state[1]);
+  growth_start_ = growth_start;
+  ema_ = state[3];
+  ema_set_ = state[4] != 0;
+  shrinks_ = static_cast<int64_t>(state[5]);
+  resets_ = static_cast<int64_t>(state[6]);
+}
+
+}  // namespace aprl

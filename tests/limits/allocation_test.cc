@@ -1,0 +1,71 @@
+// The limits' per-step work (surprise signal, soft limit, penalty, clipping, random actions) must not touch
+// the heap once warmed up. malloc is interposed here to count calls while a flag is set.
+#include <gtest/gtest.h>
+#include <malloc.h>
+
+#include <atomic>
+#include <cstdlib>
+
+#include "aprl/limits/action_limits.h"
+#include "aprl/limits/dynamics_surprise.h"
+#include "aprl/limits/soft_limit.h"
+
+extern "C" void* __libc_malloc(size_t size);
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+}  // namespace
+
+extern "C" void* malloc(size_t size) {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+
+namespace aprl {
+namespace {
+
+TEST(LimitsAllocationTest, PerStepWorkDoesNotAllocateAfterWarmUp) {
+  constexpr int kObs = 59, kAct = 12;
+  AgentSettings agent;
+  DynamicsModel model(kObs, kAct, agent);
+  Rng init(0, "init");
+  model.Reinitialize(init);
+  ReplayBuffer buffer(1000, kObs, kAct, 0);
+  LimitsSettings settings;
+  settings.error_normalization = "observation_std";
+  DynamicsSurprise surprise(settings, kObs);
+  SoftLimit limit(settings);
+  ActionLimits limits(settings, Eigen::VectorXf::Ones(kAct), Eigen::VectorXf::Ones(kAct));
+  LimitsSettings hard = settings;
+  hard.mode = "hard";
+  ActionLimits hard_limits(hard, Eigen::VectorXf::Ones(kAct), Eigen::VectorXf::Ones(kAct));
+  Eigen::VectorXf s = Eigen::VectorXf::Constant(kObs, 0.1f), next = s, a = Eigen::VectorXf::Zero(kAct);
+  Eigen::MatrixXf batch_obs = Eigen::MatrixXf::Zero(kObs, 256),
+                  batch_act = Eigen::MatrixXf::Constant(kAct, 256, 0.5f);
+  Eigen::RowVectorXf penalty;
+  Eigen::MatrixXf gradient;
+  Rng rng(1, "test");
+  double sink = 0;
+  auto step = [&](int t) {
+    next[t % kObs] = static_cast<float>(t % 5);
+    limits.RandomActionInto(limit.value(), 0.15, rng, a);
+    hard_limits.ConstrainInPlace(a, limit.value());
+    buffer.Insert(s.data(), a.data(), 0.0f, 1.0f, next.data());
+    const double error = surprise.NewestError(model, s, a, next);
+    const SoftLimitEvent event = limit.Observe(error, t % 50 == 0, 20);
+    limits.Penalty(event.soft_limit)->Evaluate(batch_obs, batch_act, penalty, gradient);
+    sink += surprise.RecentError(model, buffer) + ActionLimits::FractionOutside(batch_act, event.soft_limit);
+    s = next;
+  };
+  for (int t = 0; t < 300; ++t) step(t);  // the recent batch reaches its 256 transitions
+  allocations = 0;
+  counting = true;
+  for (int t = 300; t < 310; ++t) step(t);
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+}  // namespace
+}  // namespace aprl

@@ -1,0 +1,200 @@
+#include "aprl/limits/soft_limit.h"
+
+#include <gtest/gtest.h>
+
+#include "aprl/core/error.h"
+
+namespace aprl {
+namespace {
+
+// Small numbers so every value can be checked by hand: A grows 0.2 → 0.6 over 4 steps.
+LimitsSettings Small() {
+  LimitsSettings s;
+  s.start = 0.2;
+  s.end = 0.6;
+  s.growth_steps = 4;
+  s.shrink_threshold = 1.0;
+  s.shrink_factor = 0.9;
+  s.reset_interval = 0;
+  return s;
+}
+
+constexpr double kCalm = 0.0;
+
+TEST(SoftLimitTest, GrowsLinearlyFromStartToEndThenStays) {
+  SoftLimit limit(Small());
+  EXPECT_DOUBLE_EQ(limit.value(), 0.2);  // i = 0: A_start, the limit of the first action
+  // A_curr = (i/4)·0.6 + (1 − i/4)·0.2 after line 6 incremented i.
+  const double expected[] = {0.3, 0.4, 0.5, 0.6, 0.6, 0.6};
+  for (int step = 0; step < 6; ++step) {
+    const SoftLimitEvent e = limit.Observe(kCalm, false, 20);
+    EXPECT_NEAR(e.soft_limit, expected[step], 1e-15) << step;
+    EXPECT_NEAR(limit.value(), expected[step], 1e-15) << step;  // calm: the same value
+    EXPECT_FALSE(e.shrunk);
+    EXPECT_FALSE(e.reset_networks);
+    EXPECT_EQ(limit.counter(), step + 1);
+  }
+  EXPECT_EQ(limit.shrinks(), 0);
+}
+
+TEST(SoftLimitTest, ShrinksAtThresholdNotBelowAndRestartsFromPointNineA) {
+  SoftLimit limit(Small());
+  limit.Observe(kCalm, false, 1);                         // 0.3
+  EXPECT_FALSE(limit.Observe(0.999, false, 1).shrunk);    // just below Δ_M: 0.4
+  const SoftLimitEvent e = limit.Observe(1.0, false, 1);  // at Δ_M (≥): the step's A was 0.5
+  EXPECT_TRUE(e.shrunk);
+  EXPECT_NEAR(e.soft_limit, 0.5, 1e-15);  // the updates of this step still use A_curr (line 8)
+  EXPECT_EQ(limit.counter(), 0);
+  EXPECT_NEAR(limit.growth_start(), 0.45, 1e-15);
+  EXPECT_NEAR(limit.value(), 0.45, 1e-15);
+  EXPECT_EQ(limit.shrinks(), 1);
+  // Growth restarts from 0.45 towards 0.6 over 4 steps.
+  EXPECT_NEAR(limit.Observe(kCalm, false, 1).soft_limit, 0.25 * 0.6 + 0.75 * 0.45, 1e-15);
+  EXPECT_NEAR(limit.Observe(kCalm, false, 1).soft_limit, 0.5 * 0.6 + 0.5 * 0.45, 1e-15);
+  // A surprise at i = 3 restarts from 0.9 × A_curr = 0.9 × (0.75·0.6 + 0.25·0.45).
+  EXPECT_NEAR(limit.Observe(5.0, false, 1).soft_limit, 0.5625, 1e-15);
+  EXPECT_NEAR(limit.value(), 0.9 * 0.5625, 1e-15);
+  // A surprise at every step then shrinks geometrically: A_i ← 0.9 × (0.25·0.6 + 0.75·A_i).
+  const double a_i = limit.growth_start();
+  limit.Observe(5.0, false, 1);
+  EXPECT_NEAR(limit.value(), 0.9 * (0.25 * 0.6 + 0.75 * a_i), 1e-15);
+}
+
+TEST(SoftLimitTest, RestartFromStartIgnoresShrinkFactor) {
+  LimitsSettings s = Small();
+  s.restart_from_start = true;
+  SoftLimit limit(s);
+  for (int i = 0; i < 3; ++i) limit.Observe(kCalm, false, 1);
+  EXPECT_TRUE(limit.Observe(2.0, false, 1).shrunk);
+  EXPECT_DOUBLE_EQ(limit.value(), 0.2);
+}
+
+TEST(SoftLimitTest, NoShrinkWhenNotAdaptive) {
+  LimitsSettings s = Small();
+  s.adaptive = false;
+  SoftLimit limit(s);
+  for (int step = 0; step < 4; ++step) EXPECT_FALSE(limit.Observe(100.0, true, 1).shrunk);
+  EXPECT_DOUBLE_EQ(limit.value(), 0.6);
+  EXPECT_EQ(limit.shrinks(), 0);
+}
+
+TEST(SoftLimitTest, ResetsNetworksAfterCalmStepsTimesUtdExceedInterval) {
+  LimitsSettings s = Small();
+  s.reset_interval = 10;
+  SoftLimit limit(s);
+  // i·3 > 10 first at i = 4.
+  for (int step = 1; step <= 3; ++step) EXPECT_FALSE(limit.Observe(kCalm, false, 3).reset_networks) << step;
+  const SoftLimitEvent e = limit.Observe(kCalm, false, 3);
+  EXPECT_TRUE(e.reset_networks);
+  EXPECT_NEAR(e.soft_limit, 0.6, 1e-15);  // this step's updates ran at i = 4
+  EXPECT_EQ(limit.counter(), 0);
+  EXPECT_EQ(limit.resets(), 1);
+  EXPECT_DOUBLE_EQ(limit.value(), 0.2);  // i = 0 again: growth restarts from A_i (here A_start)
+  // The counter restarted: the next reset is 4 steps later, unless a shrink restarts it first.
+  limit.Observe(kCalm, false, 3);
+  limit.Observe(2.0, false, 3);  // shrink at i = 2 (A_curr 0.4): i = 0, A_i = 0.36
+  for (int step = 1; step <= 3; ++step) EXPECT_FALSE(limit.Observe(kCalm, false, 3).reset_networks) << step;
+  EXPECT_TRUE(limit.Observe(kCalm, false, 3).reset_networks);
+  EXPECT_EQ(limit.resets(), 2);
+  // Growth after the reset restarts from the shrunk A_i, not from A_start.
+  EXPECT_NEAR(limit.value(), 0.9 * 0.4, 1e-15);
+}
+
+TEST(SoftLimitTest, ResetIntervalZeroNeverResets) {
+  SoftLimit limit(Small());
+  for (int step = 0; step < 1000; ++step) EXPECT_FALSE(limit.Observe(kCalm, false, 1000).reset_networks);
+}
+
+TEST(SoftLimitTest, EmaAtFallsChecksOnlyAtFallsAndRestartsFromStart) {
+  LimitsSettings s = Small();
+  s.error_signal = "ema_at_falls";
+  s.restart_from_start = true;
+  SoftLimit limit(s);
+  // A huge error without a fall is not even looked at.
+  EXPECT_FALSE(limit.Observe(50.0, false, 1).shrunk);
+  EXPECT_FALSE(limit.ema_set());
+  EXPECT_FALSE(limit.Observe(0.8, true, 1).shrunk);  // first fall: ema = 0.8
+  EXPECT_TRUE(limit.ema_set());
+  EXPECT_DOUBLE_EQ(limit.ema(), 0.8);
+  EXPECT_FALSE(limit.Observe(50.0, false, 1).shrunk);
+  EXPECT_DOUBLE_EQ(limit.ema(), 0.8);
+  EXPECT_NEAR(limit.value(), 0.2 + 3 * 0.1, 1e-15);
+  const SoftLimitEvent e = limit.Observe(1.4, true, 1);  // ema = 0.5·1.4 + 0.5·0.8 = 1.1 > 1
+  EXPECT_TRUE(e.shrunk);
+  EXPECT_NEAR(e.soft_limit, 0.6, 1e-15);
+  EXPECT_FALSE(limit.ema_set());  // unset after the trigger
+  EXPECT_DOUBLE_EQ(limit.value(), 0.2);
+  EXPECT_EQ(limit.shrinks(), 1);
+  // Strictly above: an EMA exactly at the threshold does not trigger.
+  EXPECT_FALSE(limit.Observe(1.0, true, 1).shrunk);
+  EXPECT_DOUBLE_EQ(limit.ema(), 1.0);
+  EXPECT_FALSE(limit.Observe(1.0, true, 1).shrunk);  // 0.5 + 0.5
+  EXPECT_TRUE(limit.Observe(1.2, true, 1).shrunk);   // 0.6 + 0.5 = 1.1
+}
+
+TEST(SoftLimitTest, EmaAtFallsWithoutRestartFromStartUsesShrinkFactor) {
+  LimitsSettings s = Small();
+  s.error_signal = "ema_at_falls";
+  SoftLimit limit(s);
+  limit.Observe(kCalm, false, 1);
+  EXPECT_TRUE(limit.Observe(3.0, true, 1).shrunk);  // A_curr = 0.4
+  EXPECT_NEAR(limit.value(), 0.36, 1e-15);
+}
+
+TEST(SoftLimitTest, SaveAndRestoreContinueIdentically) {
+  LimitsSettings s = Small();
+  s.error_signal = "ema_at_falls";
+  s.reset_interval = 7;
+  SoftLimit a(s);
+  const double errors[] = {0.3, 2.0, 0.1, 0.9, 1.7, 0.2, 0.4, 3.0, 0.0, 0.5, 1.1, 0.6, 0.2, 0.9, 0.8};
+  for (int i = 0; i < 5; ++i) a.Observe(errors[i], i % 2 == 1, 2);
+  SoftLimit b(s);
+  b.RestoreState(a.SaveState());
+  EXPECT_EQ(b.SaveState(), a.SaveState());
+  for (int i = 5; i < 15; ++i) {
+    const SoftLimitEvent ea = a.Observe(errors[i], i % 3 == 0, 2);
+    const SoftLimitEvent eb = b.Observe(errors[i], i % 3 == 0, 2);
+    EXPECT_EQ(ea.soft_limit, eb.soft_limit) << i;
+    EXPECT_EQ(ea.shrunk, eb.shrunk) << i;
+    EXPECT_EQ(ea.reset_networks, eb.reset_networks) << i;
+    EXPECT_EQ(a.value(), b.value()) << i;
+  }
+  EXPECT_EQ(a.shrinks(), b.shrinks());
+  EXPECT_EQ(a.resets(), b.resets());
+  EXPECT_GT(a.shrinks() + a.resets(), 0);
+}
+
+TEST(SoftLimitTest, RestoreRefusesOtherLayouts) {
+  SoftLimit limit(Small());
+  std::vector<double> state = limit.SaveState();
+  EXPECT_EQ(state[0], 1.0);  // layout version first
+  state[0] = 99;
+  EXPECT_THROW(limit.RestoreState(state), InputError);
+  state = limit.SaveState();
+  state.push_back(0);
+  EXPECT_THROW(limit.RestoreState(state), InputError);
+  EXPECT_THROW(limit.RestoreState({}), InputError);
+}
+
+TEST(SoftLimitTest, RejectsSettingsOutOfRange) {
+  LimitsSettings s = Small();
+  s.start = 0;
+  EXPECT_THROW(SoftLimit{s}, std::invalid_argument);
+  s = Small();
+  s.growth_steps = 0;
+  EXPECT_THROW(SoftLimit{s}, std::invalid_argument);
+  s = Small();
+  s.error_signal = "latest";
+  EXPECT_THROW(SoftLimit{s}, std::invalid_argument);
+}
+
+TEST(SoftLimitTest, DefaultsFollowReleasedSchedule) {
+  // 0.35 → 0.6 over 30 000 steps: halfway is 0.475.
+  SoftLimit limit{LimitsSettings{}};
+  SoftLimitEvent e;
+  for (int i = 0; i < 15000; ++i) e = limit.Observe(0.0, false, 20);
+  EXPECT_NEAR(e.soft_limit, 0.475, 1e-12);
+}
+
+}  // namespace
+}  // namespace aprl

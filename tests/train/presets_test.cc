@@ -1,0 +1,57 @@
+// Every shipped preset loads, and the method presets set what DESIGN.md §4 says they differ in.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "aprl/train/config.h"
+
+namespace aprl {
+namespace {
+
+std::filesystem::path ConfigDir() { return DefaultConfigPath().parent_path(); }
+
+TEST(PresetsTest, EveryPresetLoads) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(ConfigDir())) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(LoadConfig(entry.path(), {})) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 7);
+}
+
+Config Preset(const std::string& name) { return LoadConfig(ConfigDir() / (name + ".toml"), {}); }
+
+TEST(PresetsTest, MethodPresetsSetTheirLimits) {
+  const std::map<std::string, std::string> modes = {
+      {"aprl", "soft"},      {"reference", "soft"},       {"restricted", "box"},
+      {"no_reg", "none"},    {"hard_constraint", "hard"}, {"non_adaptive", "soft"},
+      {"reward_reg", "none"}};
+  for (const auto& [name, mode] : modes) EXPECT_EQ(Preset(name).limits.mode, mode) << name;
+  EXPECT_FALSE(Preset("non_adaptive").limits.adaptive);
+  EXPECT_TRUE(Preset("hard_constraint").limits.adaptive);
+  EXPECT_GT(Preset("reward_reg").reward.action_cost_weight, 0.0);
+  EXPECT_EQ(Preset("aprl").reward.action_cost_weight, 0.0);
+}
+
+TEST(PresetsTest, ReferenceIsTheReleasedCode) {
+  const Config c = Preset("reference");
+  EXPECT_EQ(c.limits.penalty, "gated_l1");
+  EXPECT_DOUBLE_EQ(c.limits.penalty_weight, 12.0);
+  EXPECT_EQ(c.limits.error_signal, "ema_at_falls");
+  EXPECT_TRUE(c.limits.restart_from_start);
+  EXPECT_EQ(c.limits.reset_interval, 0);
+  EXPECT_DOUBLE_EQ(c.limits.start, 0.35);
+  EXPECT_DOUBLE_EQ(c.limits.end, 0.6);
+  EXPECT_EQ(c.limits.growth_steps, 30000);
+  EXPECT_DOUBLE_EQ(c.robot.interpolation_fraction, 0.4);
+  EXPECT_DOUBLE_EQ(c.robot.actuator_torque_limit[0] * c.robot.power_protect_factor, 33.5 * 0.6);
+  EXPECT_DOUBLE_EQ(c.task.min_pitch_deg, -25.0);
+  EXPECT_DOUBLE_EQ(c.task.max_pitch_deg, 20.0);
+  EXPECT_DOUBLE_EQ(c.sim.physics_dt, 0.005);
+}
+
+}  // namespace
+}  // namespace aprl
