@@ -140,6 +140,17 @@ void ValidateLimits(const Config& config) {
   }
 }
 
+void AddSafetyKeys(ConfigSchema& s, SafetySettings& c) {
+  s.AddDouble("safety.weight", &c.weight, 0.0, 1e6,
+              "actor penalty weight on the predicted fall probability; 0 = off");
+  s.AddDouble("safety.discount", &c.discount, 0.0, 1.0, "discount of the fall signal γ_safe");
+  s.AddIntList("safety.hidden", &c.hidden, 1, 4096, "safety critic layer widths");
+  s.AddDouble("safety.lr", &c.lr, 0.0, 1.0, "safety critic learning rate");
+  s.AddDouble("safety.tau", &c.tau, 0.0, 1.0, "Polyak factor of the target safety critic");
+  s.AddInt("safety.updates_per_step", &c.updates_per_step, 1, 1000,
+           "safety critic updates per environment step (at most agent.utd)");
+}
+
 }  // namespace
 
 ConfigSchema BuildSchema(Config& config) {
@@ -151,6 +162,7 @@ ConfigSchema BuildSchema(Config& config) {
   AddRewardKeys(schema, config.reward);
   AddAgentKeys(schema, config.agent);
   AddLimitsKeys(schema, config.limits);
+  AddSafetyKeys(schema, config.safety);
   return schema;
 }
 
@@ -202,6 +214,11 @@ void ValidateConfig(const Config& config) {
     throw InputError("task.filter_cutoff_hz = " + std::to_string(config.task.filter_cutoff_hz) +
                      " must be below the Nyquist frequency 1 / (2 robot.control_dt) = " +
                      std::to_string(0.5 / config.robot.control_dt) + " Hz; 0 turns the filter off");
+  }
+  if (config.safety.updates_per_step > config.agent.utd) {
+    throw InputError("safety.updates_per_step = " + std::to_string(config.safety.updates_per_step) +
+                     " exceeds agent.utd = " + std::to_string(config.agent.utd) +
+                     ": the safety critic trains on the agent's batch, one slice per update; lower it");
   }
   ValidateLimits(config);
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "aprl/agent/agent_settings.h"
+#include "aprl/agent/safety_settings.h"
 #include "aprl/limits/limits_settings.h"
 #include "aprl/robot/robot.h"
 #include "aprl/robot/sim_settings.h"
@@ -28,6 +29,7 @@ struct Config {
   RewardSettings reward;
   AgentSettings agent;
   LimitsSettings limits;
+  SafetySettings safety;
 };
 
 // The key table bound to `config`'s fields (the schema holds pointers into it).
