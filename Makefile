@@ -12,8 +12,15 @@ build: deps
 	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) > /dev/null
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
+RUN_DIR ?= runs/aprl_s0
+
+# The main job: train APRL on the simulated Go1 (flat ground); a second `make run` continues the same run.
 run: build
-	$(BUILD_DIR)/aprl env-check
+	@if [ -f $(RUN_DIR)/config.toml ]; then \
+	  $(BUILD_DIR)/aprl resume --run $(RUN_DIR); \
+	else \
+	  $(BUILD_DIR)/aprl train --config configs/aprl.toml --out $(RUN_DIR); \
+	fi
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

@@ -151,6 +151,18 @@ void AddSafetyKeys(ConfigSchema& s, SafetySettings& c) {
            "safety critic updates per environment step (at most agent.utd)");
 }
 
+void AddTrainKeys(ConfigSchema& s, TrainSettings& c) {
+  const int kMax = std::numeric_limits<int>::max();
+  s.AddInt("train.steps", &c.steps, 1, kMax, "environment steps of the run");
+  s.AddInt("train.start_training", &c.start_training, 0, kMax, "random-action steps before updates start");
+  s.AddDouble("train.exploration_eps", &c.exploration_eps, 0.0, 1.0,
+              "warm-up chance of random actions scaled by 1.5 A");
+  s.AddInt("train.log_every", &c.log_every, 1, kMax, "steps per metrics row");
+  s.AddInt("train.checkpoint_every", &c.checkpoint_every, 1, kMax, "steps between checkpoints");
+  s.AddInt("train.keep_checkpoints", &c.keep_checkpoints, 1, 100, "newest checkpoints kept");
+  s.AddDouble("train.eval_seconds", &c.eval_seconds, 0.0, 3600.0, "deterministic evaluation at the end, s");
+}
+
 }  // namespace
 
 ConfigSchema BuildSchema(Config& config) {
@@ -163,6 +175,7 @@ ConfigSchema BuildSchema(Config& config) {
   AddAgentKeys(schema, config.agent);
   AddLimitsKeys(schema, config.limits);
   AddSafetyKeys(schema, config.safety);
+  AddTrainKeys(schema, config.train);
   return schema;
 }
 

@@ -14,6 +14,7 @@
 #include "aprl/robot/sim_settings.h"
 #include "aprl/task/task_settings.h"
 #include "aprl/train/config_schema.h"
+#include "aprl/train/train_settings.h"
 
 namespace aprl {
 
@@ -30,6 +31,7 @@ struct Config {
   AgentSettings agent;
   LimitsSettings limits;
   SafetySettings safety;
+  TrainSettings train;
 };
 
 // The key table bound to `config`'s fields (the schema holds pointers into it).
