@@ -69,6 +69,37 @@ TEST(SoftLimitTest, RestartFromStartIgnoresShrinkFactor) {
   EXPECT_DOUBLE_EQ(limit.value(), 0.2);
 }
 
+TEST(SoftLimitTest, MinRestartFloorsTheGeometricShrink) {
+  LimitsSettings s = Small();
+  SoftLimit literal(s);
+  s.min_restart = 0.2;
+  SoftLimit floored(s);
+  // Surprised at every step: A_i ← 0.9 (0.25·0.6 + 0.75·A_i) tends to 0.135/0.325 = 0.415 here; with a slower
+  // growth (large N) it tends to 0. The floor keeps A_i ≥ 0.2 either way.
+  for (int step = 0; step < 200; ++step) {
+    literal.Observe(5.0, false, 1);
+    floored.Observe(5.0, false, 1);
+  }
+  EXPECT_NEAR(literal.growth_start(), 0.135 / 0.325, 1e-9);
+  LimitsSettings slow = Small();
+  slow.growth_steps = 30000;
+  SoftLimit collapsing(slow);
+  slow.min_restart = 0.2;
+  SoftLimit held(slow);
+  for (int step = 0; step < 200; ++step) {
+    collapsing.Observe(5.0, false, 1);
+    held.Observe(5.0, false, 1);
+  }
+  EXPECT_LT(collapsing.value(), 1e-3);  // tends to 0.9·(0.6/N)/(1 − 0.9) ≈ 1.8e-4
+  EXPECT_NEAR(held.value(), 0.2, 1e-15);
+  EXPECT_GE(floored.growth_start(), 0.2);
+  // Above the floor the shrink is the plain 0.9·A.
+  SoftLimit above(s);
+  for (int i = 0; i < 4; ++i) above.Observe(kCalm, false, 1);
+  above.Observe(5.0, false, 1);
+  EXPECT_NEAR(above.value(), 0.54, 1e-15);
+}
+
 TEST(SoftLimitTest, NoShrinkWhenNotAdaptive) {
   LimitsSettings s = Small();
   s.adaptive = false;

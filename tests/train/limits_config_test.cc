@@ -46,6 +46,9 @@ TEST(LimitsConfigTest, CrossKeyChecksNameTheKeys) {
   EXPECT_THAT(ErrorOf({"limits.start=0.7"}),
               HasSubstr("limits.start = 0.700000 exceeds limits.end = 0.600000"));
   EXPECT_THAT(ErrorOf({"limits.start=0"}), HasSubstr("limits.start = 0.000000 must be above 0"));
+  EXPECT_THAT(ErrorOf({"limits.min_restart=0.4"}),
+              HasSubstr("limits.min_restart = 0.400000 exceeds limits.start"));
+  EXPECT_EQ(ErrorOf({"limits.min_restart=0.35"}), "");
   EXPECT_THAT(ErrorOf({"limits.shrink_factor=0"}), HasSubstr("limits.shrink_factor must be above 0"));
   EXPECT_THAT(ErrorOf({"limits.reset_interval=5"}),
               HasSubstr("limits.reset_interval = 5 is below agent.utd = 20"));

@@ -19,21 +19,22 @@ TEST(PresetsTest, EveryPresetLoads) {
     EXPECT_NO_THROW(LoadConfig(entry.path(), {})) << entry.path();
     ++count;
   }
-  EXPECT_GE(count, 7);
+  EXPECT_GE(count, 8);
 }
 
 Config Preset(const std::string& name) { return LoadConfig(ConfigDir() / (name + ".toml"), {}); }
 
 TEST(PresetsTest, MethodPresetsSetTheirLimits) {
   const std::map<std::string, std::string> modes = {
-      {"aprl", "soft"},      {"reference", "soft"},       {"restricted", "box"},
-      {"no_reg", "none"},    {"hard_constraint", "hard"}, {"non_adaptive", "soft"},
-      {"reward_reg", "none"}};
+      {"aprl", "soft"},       {"reference", "soft"},       {"restricted", "box"},
+      {"no_reg", "none"},     {"hard_constraint", "hard"}, {"non_adaptive", "soft"},
+      {"reward_reg", "none"}, {"safety_critic", "none"}};
   for (const auto& [name, mode] : modes) EXPECT_EQ(Preset(name).limits.mode, mode) << name;
   EXPECT_FALSE(Preset("non_adaptive").limits.adaptive);
   EXPECT_TRUE(Preset("hard_constraint").limits.adaptive);
   EXPECT_GT(Preset("reward_reg").reward.action_cost_weight, 0.0);
   EXPECT_EQ(Preset("aprl").reward.action_cost_weight, 0.0);
+  EXPECT_GT(Preset("safety_critic").safety.weight, 0.0);
 }
 
 TEST(PresetsTest, ReferenceIsTheReleasedCode) {

@@ -25,9 +25,13 @@ struct LimitsSettings {
   double shrink_threshold = 1.5;    // Δ_M
   double shrink_factor = 0.9;       // on surprise growth restarts from factor · A (Algorithm 1 line 11)
   bool restart_from_start = false;  // the released code restarts from A_start instead
-  int reset_interval = 800000;      // ∇_M: networks re-initialised when steps since the last shrink (or
-                                    // reset) × utd exceed this; 0 = never. 800 000 / utd 20 = 40 000 calm
-                                    // steps, the paper's reset at 40k steps
+  // Lowest value a shrink restarts growth from: A_i ← max(min_restart, shrink_factor·A). 0 = Algorithm 1 as
+  // written, where surprises on consecutive steps shrink A geometrically towards 0 (an untrained model is
+  // surprised at almost every step); min_restart = start keeps A at or above A_start, like the released code.
+  double min_restart = 0.0;
+  int reset_interval = 800000;  // ∇_M: networks re-initialised when steps since the last shrink (or
+                                // reset) × utd exceed this; 0 = never. 800 000 / utd 20 = 40 000 calm
+                                // steps, the paper's reset at 40k steps
   std::string penalty = "hinge";  // "hinge" = σ Σ max(0, |aᵢ| − A) (paper); "gated_l1" = σ ‖a‖₁ when any
                                   // |aᵢ| > A (released code)
   double penalty_weight = 10.0;                              // σ

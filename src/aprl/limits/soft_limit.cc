@@ -28,6 +28,8 @@ SoftLimit::SoftLimit(const LimitsSettings& settings) : settings_(settings), grow
   Require(settings.shrink_factor > 0 && settings.shrink_factor <= 1, "shrink_factor must be in (0, 1]");
   Require(settings.shrink_threshold >= 0, "shrink_threshold must be at least 0");
   Require(settings.reset_interval >= 0, "reset_interval must be at least 0");
+  Require(settings.min_restart >= 0 && settings.min_restart <= settings.start,
+          "min_restart must be in [0, start]");
   Require(settings.error_signal == "newest" || settings.error_signal == "ema_at_falls",
           "error_signal must be \"newest\" or \"ema_at_falls\", got \"" + settings.error_signal + "\"");
 }
@@ -42,7 +44,9 @@ double SoftLimit::value() const { return LimitAt(counter_); }
 void SoftLimit::Shrink(double current) {
   counter_ = 0;
   // The released code's max(A_start, 0.5·A) is A_start for every A ≤ 2·A_start, which its settings ensure.
-  growth_start_ = settings_.restart_from_start ? settings_.start : settings_.shrink_factor * current;
+  growth_start_ = settings_.restart_from_start
+                      ? settings_.start
+                      : std::max(settings_.min_restart, settings_.shrink_factor * current);
   ++shrinks_;
 }
 

@@ -25,6 +25,7 @@ struct SoftLimitEvent {
 //   3. A_curr ← α·A_end + (1 − α)·A_i              (line 8)   → event.soft_limit
 //   4. if adaptive and Δ ≥ Δ_M:                    (lines 9-10)
 //        i ← 0, A_i ← shrink_factor·A_curr (A_start with restart_from_start), shrinks += 1   (line 11)
+//        (A_i is floored at min_restart, 0 by default, so the default is line 11 as written)
 //   5. if ∇_M > 0 and i·rr > ∇_M:                  (lines 19-20)
 //        reset_networks, i ← 0, resets += 1 (A_i is kept, so growth restarts from A_i)
 // The updates never change i, so deciding the reset (step 5) before them gives the paper's answer; the

@@ -106,6 +106,8 @@ void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
               "on surprise growth restarts from this × A");
   s.AddBool("limits.restart_from_start", &c.restart_from_start,
             "on surprise restart growth from A_start instead (released code)");
+  s.AddDouble("limits.min_restart", &c.min_restart, 0.0, 1.0,
+              "floor of the value growth restarts from after a shrink; 0 = Algorithm 1 as written");
   s.AddInt("limits.reset_interval", &c.reset_interval, 0, std::numeric_limits<int>::max(),
            "∇_M: reset the networks when steps since a shrink × utd exceed it; 0 = never");
   s.AddString("limits.penalty", &c.penalty, {"hinge", "gated_l1"},
@@ -129,6 +131,10 @@ void ValidateLimits(const Config& config) {
     throw InputError("limits.start = " + std::to_string(l.start) + " exceeds limits.end = " +
                      std::to_string(l.end) +
                      ": the soft limit grows from start to end; swap or equalise them");
+  }
+  if (l.min_restart > l.start) {
+    throw InputError("limits.min_restart = " + std::to_string(l.min_restart) + " exceeds limits.start = " +
+                     std::to_string(l.start) + ": a shrink would raise the limit; use at most limits.start");
   }
   if (!(l.shrink_factor > 0.0)) {
     throw InputError("limits.shrink_factor must be above 0 (default 0.9): growth restarts from it × A");
