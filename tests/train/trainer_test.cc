@@ -162,3 +162,37 @@ TEST(RunFolderTest, ExistingRunIsRefusedUnlessForced) {
 
 }  // namespace
 }  // namespace aprl
+
+namespace aprl {
+namespace {
+
+TEST(TrainerTest, SafetyCriticRunResumesExactlyAndSavesTheCritic) {
+  Config config = SmallRun(250);
+  config.limits.mode = "none";
+  config.safety.weight = 300;
+  config.safety.hidden = {32, 32};
+  std::atomic<bool> stop{false};
+  const auto whole = FreshDir("safety_whole"), parts = FreshDir("safety_parts");
+  CreateRunFolder(whole, config, false);
+  CreateRunFolder(parts, config, false);
+  {
+    Trainer trainer(config, whole, Log, false);
+    ASSERT_TRUE(trainer.Run(stop));
+  }
+  {
+    Trainer first(config, parts, Log, false);
+    ASSERT_FALSE(first.Run(stop, 170));
+  }
+  {
+    Trainer second(config, parts, Log, false);
+    ASSERT_EQ(second.ResumeFromCheckpoint(), 170);
+    ASSERT_TRUE(second.Run(stop));
+  }
+  const std::string file = "safety_critic.safetensors";
+  ASSERT_TRUE(std::filesystem::exists(whole / kFinalFolder / file));
+  EXPECT_EQ(ReadFile(whole / kFinalFolder / file), ReadFile(parts / kFinalFolder / file));
+  EXPECT_EQ(MetricsWithoutTiming(whole), MetricsWithoutTiming(parts));
+}
+
+}  // namespace
+}  // namespace aprl

@@ -28,7 +28,7 @@ std::vector<std::string> IntervalMetrics::Columns() {
                                 "episode_return", "episode_length", "forward_velocity", "soft_limit",
                                 "fraction_outside", "dynamics_error", "dynamics_error_median",
                                 "dynamics_error_p95", "critic_loss", "actor_loss", "penalty", "temperature",
-                                "entropy", "q_mean", "dynamics_loss"};
+                                "entropy", "q_mean", "dynamics_loss", "safety_loss"};
   for (std::string_view name : kRewardTermNames) c.push_back("reward_" + std::string(name));
   for (const char* timing : {"env_steps_per_s", "updates_per_s", "wall_s"}) c.push_back(timing);
   return c;
@@ -78,7 +78,7 @@ std::vector<double> IntervalMetrics::TakeRow(const RunCounters& counters, double
                              episode_length_.value(), velocity_.value(), soft_limit_.value(), outside_.value(),
                              error_mean, Quantile(dynamics_errors_, 0.5), Quantile(dynamics_errors_, 0.95),
                              critic_loss_.value(), actor_loss_.value(), penalty_.value(), temperature_.value(),
-                             entropy_.value(), q_mean_.value(), dynamics_loss_.value()};
+                             entropy_.value(), q_mean_.value(), dynamics_loss_.value(), safety_loss_.value()};
   for (const Mean& t : terms_) row.push_back(t.value());
   row.push_back(static_cast<double>(velocity_.count) / seconds);
   row.push_back(static_cast<double>(critic_loss_.count) / seconds);
@@ -95,7 +95,7 @@ std::vector<double> IntervalMetrics::SaveState() const {
     s.push_back(static_cast<double>(m.count));
   };
   for (const Mean* m : {&velocity_, &soft_limit_, &outside_, &episode_return_, &episode_length_, &critic_loss_,
-                        &actor_loss_, &penalty_, &temperature_, &entropy_, &q_mean_, &dynamics_loss_}) {
+                        &actor_loss_, &penalty_, &temperature_, &entropy_, &q_mean_, &dynamics_loss_, &safety_loss_}) {
     add(*m);
   }
   s.push_back(static_cast<double>(terms_.size()));
@@ -120,7 +120,7 @@ void IntervalMetrics::RestoreState(const std::vector<double>& s) {
   };
   for (Mean* mean : {&m.velocity_, &m.soft_limit_, &m.outside_, &m.episode_return_, &m.episode_length_,
                      &m.critic_loss_, &m.actor_loss_, &m.penalty_, &m.temperature_, &m.entropy_, &m.q_mean_,
-                     &m.dynamics_loss_}) {
+                     &m.dynamics_loss_, &m.safety_loss_}) {
     read(*mean);
   }
   if (static_cast<size_t>(next()) != m.terms_.size()) throw InputError("metrics state has other reward terms");

@@ -35,6 +35,8 @@ class IntervalMetrics {
   void AddDynamicsError(double error);
   void AddUpdate(const UpdateInfo& info);
   void AddEpisode(double episode_return, int length);
+  // The fall critic's loss (safety_critic preset).
+  void AddSafetyLoss(double loss) { safety_loss_.Add(loss); }
 
   // The row for the interval ending now, and a fresh interval. Rates are over `interval_wall_seconds`.
   std::vector<double> TakeRow(const RunCounters& counters, double interval_wall_seconds);
@@ -55,7 +57,7 @@ class IntervalMetrics {
   };
   // Accumulators in the order of SaveState.
   Mean velocity_, soft_limit_, outside_, episode_return_, episode_length_;
-  Mean critic_loss_, actor_loss_, penalty_, temperature_, entropy_, q_mean_, dynamics_loss_;
+  Mean critic_loss_, actor_loss_, penalty_, temperature_, entropy_, q_mean_, dynamics_loss_, safety_loss_;
   std::vector<Mean> terms_ = std::vector<Mean>(kNumRewardTerms);
   std::vector<double> dynamics_errors_;
   int64_t shrinks_at_start_ = 0;  // the run's shrink count when the interval began

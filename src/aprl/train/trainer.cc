@@ -15,6 +15,7 @@ namespace {
 constexpr char kAgentFile[] = "agent.safetensors";
 constexpr char kReplayFile[] = "replay.bin";
 constexpr char kStateFile[] = "state.json";
+constexpr char kSafetyFile[] = "safety_critic.safetensors";
 constexpr int kStateFormat = 1;
 
 double Now() {
@@ -68,6 +69,10 @@ std::string FormatDuration(double seconds) {
 
 }  // namespace
 
+Trainer::Safety::Safety(const Config& config, uint64_t seed)
+    : critic(kObservationDim, kActionDim, config.safety, seed),
+      penalty(&critic, static_cast<float>(config.safety.weight)) {}
+
 Trainer::Trainer(const Config& config, const std::filesystem::path& run_dir,
                  std::function<void(const std::string&)> log, bool terminal)
     : config_(config),
@@ -84,6 +89,7 @@ Trainer::Trainer(const Config& config, const std::filesystem::path& run_dir,
       warmup_rng_(static_cast<uint64_t>(config.run.seed), "warmup"),
       checkpoints_(run_dir, config.train.keep_checkpoints),
       progress_(terminal) {
+  if (config.safety.weight > 0) safety_ = std::make_unique<Safety>(config, static_cast<uint64_t>(config.run.seed));
   observation_ = task_.Reset();
 }
 
@@ -126,6 +132,7 @@ void Trainer::Step() {
   if (learning) Update();
   if (event.reset_networks) {
     agent_.Reinitialize();
+    if (safety_) safety_->critic.Reinitialize();
     log_("step " + std::to_string(counters_.step + 1) + ": networks re-initialised (calm for " +
          std::to_string(config_.limits.reset_interval) + " gradient steps)");
   }
@@ -150,9 +157,16 @@ void Trainer::Step() {
 
 void Trainer::Update() {
   buffer_.Sample(agent_.samples_per_update(), &batch_);
-  const UpdateInfo info = agent_.Update(batch_, action_limits_.Penalty(soft_limit_.value()));
+  const ActionPenalty* penalty = action_limits_.Penalty(soft_limit_.value());
+  if (safety_) {
+    safety_->sum.set(penalty, &safety_->penalty);
+    penalty = &safety_->sum;
+  }
+  const UpdateInfo info = agent_.Update(batch_, penalty);
   CheckFinite(info, counters_.step);
   interval_.AddUpdate(info);
+  // After the agent's step, so a' for the fall critic's target comes from the updated actor.
+  if (safety_) interval_.AddSafetyLoss(safety_->critic.UpdateFromAgentBatch(batch_, config_.agent.batch_size, agent_.actor()));
   ++counters_.updates;
 }
 
@@ -256,6 +270,7 @@ void Trainer::SaveCheckpoint() {
   checkpoints_.Save(counters_.step, [&](const std::filesystem::path& dir) {
     SaveAgentState(agent_, dir / kAgentFile);
     buffer_.Save(dir / kReplayFile);
+    if (safety_) SaveSafetyCriticState(safety_->critic, dir / kSafetyFile);
     WriteFileAtomically(dir / kStateFile, std::as_bytes(std::span(state.data(), state.size())));
   });
 }
@@ -271,12 +286,19 @@ void Trainer::LoadCheckpoint(const std::filesystem::path& checkpoint) {
   }
   LoadAgent(agent_, checkpoint / kAgentFile);
   buffer_ = ReplayBuffer::Load(checkpoint / kReplayFile);
+  if (safety_) LoadSafetyCritic(safety_->critic, checkpoint / kSafetyFile);
   RestoreStateJson(state, state_path.string());
   log_("resumed from " + checkpoint.string() + " at step " + std::to_string(counters_.step));
 }
 
 void Trainer::Finish() {
   SaveAgentNetworks(agent_, run_dir_ / kFinalFolder);
+  if (safety_) {
+    TensorMap tensors;
+    std::map<std::string, std::string> metadata;
+    AddSafetyCriticTensors(safety_->critic, /*training_state=*/false, tensors, metadata);
+    SaveSafetensors(run_dir_ / kFinalFolder / kSafetyFile, tensors, metadata);
+  }
   nlohmann::json summary;
   summary["steps"] = counters_.step;
   summary["episodes"] = counters_.episodes;

@@ -12,6 +12,7 @@
 
 #include "aprl/agent/droq_agent.h"
 #include "aprl/agent/replay_buffer.h"
+#include "aprl/agent/safety_critic.h"
 #include "aprl/core/random.h"
 #include "aprl/limits/action_limits.h"
 #include "aprl/limits/dynamics_surprise.h"
@@ -51,6 +52,14 @@ class Trainer {
   DroqAgent& agent() { return agent_; }
 
  private:
+  // The CMDP baseline's fall critic and the penalty it adds to the limits' (safety.weight > 0 only).
+  struct Safety {
+    Safety(const Config& config, uint64_t seed);
+    SafetyCritic critic;
+    SafetyPenalty penalty;
+    SumPenalty sum{nullptr, nullptr};
+  };
+
   void Step();
   Eigen::VectorXf ChooseAction(double soft_limit);
   void Update();
@@ -72,6 +81,7 @@ class Trainer {
   SoftLimit soft_limit_;
   ActionLimits action_limits_;
   DynamicsSurprise surprise_;
+  std::unique_ptr<Safety> safety_;
   Rng warmup_rng_;
   CheckpointStore checkpoints_;
   std::unique_ptr<MetricsWriter> metrics_writer_;
