@@ -1,5 +1,6 @@
 // Control steps per second of the simulated Go1 on one core: random joint targets around the nominal pose,
 // reset after a fall, as training drives it. 20x real time at 20 Hz = 400 control steps/s.
+// Run pinned, e.g. `taskset -c 1 build/bench/robot_bench`; the times are the process's CPU time.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -11,12 +12,9 @@
 namespace aprl {
 namespace {
 
-// range(0): sim.noslip_iterations; range(1): physics step in µs.
-void BM_MujocoGo1Act(benchmark::State& state) {
-  SimSettings sim;
+void RunRandomTargets(benchmark::State& state, const SimSettings& settings) {
+  SimSettings sim = settings;
   sim.scene = std::string(APRL_SOURCE_DIR) + "/" + sim.scene;
-  sim.noslip_iterations = static_cast<int>(state.range(0));
-  sim.physics_dt = 1e-6 * static_cast<double>(state.range(1));
   MujocoGo1 robot(sim, RobotSettings{}, 0);
   robot.Reset(NominalPose());
   Rng rng(1, "bench.targets");
@@ -40,14 +38,32 @@ void BM_MujocoGo1Act(benchmark::State& state) {
   state.counters["resets"] = resets;
   state.counters["substeps"] = robot.substeps();
 }
-BENCHMARK(BM_MujocoGo1Act)
-    ->ArgNames({"noslip", "dt_us"})
-    ->Args({5, 2000})
-    ->Args({0, 2000})
-    ->Args({5, 5000})
+
+// The defaults (configs/aprl.toml).
+void BM_MujocoGo1Act(benchmark::State& state) { RunRandomTargets(state, SimSettings{}); }
+
+// The reference's contact solver settings at our 2 ms step: 5 noslip passes, impratio 100, tolerance 1e-8.
+void BM_MujocoGo1ActReferenceSolver(benchmark::State& state) {
+  SimSettings sim;
+  sim.noslip_iterations = 5;
+  sim.impratio = 100;
+  sim.solver_tolerance = 1e-8;
+  RunRandomTargets(state, sim);
+}
+
+// The defaults at the reference's 5 ms physics step (10 substeps).
+void BM_MujocoGo1Act5ms(benchmark::State& state) {
+  SimSettings sim;
+  sim.physics_dt = 0.005;
+  RunRandomTargets(state, sim);
+}
+
+BENCHMARK(BM_MujocoGo1Act)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime()->MinTime(2.0);
+BENCHMARK(BM_MujocoGo1ActReferenceSolver)
     ->Unit(benchmark::kMicrosecond)
     ->MeasureProcessCPUTime()
     ->MinTime(2.0);
+BENCHMARK(BM_MujocoGo1Act5ms)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime()->MinTime(2.0);
 
 }  // namespace
 }  // namespace aprl

@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <cmath>
 #include <set>
 #include <string>
 
+#include "aprl/core/error.h"
 #include "aprl/robot/go1_constants.h"
 #include "aprl/robot/mujoco_go1.h"
 #include "robot/mujoco_test_util.h"
@@ -128,12 +130,58 @@ TEST_F(Go1ModelTest, FeetAreTheSpecsSpheres) {
   }
 }
 
-TEST_F(Go1ModelTest, OptionsAreTheReferences) {
+TEST_F(Go1ModelTest, OptionsAreTheReferencesContactModelWithOurSolverSettings) {
+  const SimSettings defaults;
   EXPECT_EQ(m_->opt.cone, mjCONE_ELLIPTIC);
-  EXPECT_DOUBLE_EQ(m_->opt.impratio, 100);
-  EXPECT_EQ(m_->opt.noslip_iterations, 5);
+  EXPECT_EQ(m_->opt.jacobian, mjJAC_SPARSE);
+  EXPECT_EQ(m_->opt.solver, mjSOL_NEWTON);
+  EXPECT_DOUBLE_EQ(m_->opt.impratio, defaults.impratio);
+  EXPECT_DOUBLE_EQ(m_->opt.tolerance, defaults.solver_tolerance);
+  EXPECT_EQ(m_->opt.noslip_iterations, defaults.noslip_iterations);
+  EXPECT_DOUBLE_EQ(m_->opt.noslip_tolerance, 0);
   EXPECT_DOUBLE_EQ(m_->opt.gravity[2], -9.81);
-  EXPECT_DOUBLE_EQ(m_->opt.timestep, SimSettings{}.physics_dt);
+  EXPECT_DOUBLE_EQ(m_->opt.timestep, defaults.physics_dt);
+}
+
+// The MJCF states the defaults too, so the scene behaves the same when opened outside aprl (e.g. simulate).
+TEST(Go1ModelFileTest, FileOptionsAreTheSettingsDefaults) {
+  std::array<char, 1000> error{};
+  mjModel* m = mj_loadXML(FlatSim().scene.c_str(), nullptr, error.data(), static_cast<int>(error.size()));
+  ASSERT_NE(m, nullptr) << error.data();
+  const SimSettings defaults;
+  EXPECT_DOUBLE_EQ(m->opt.timestep, defaults.physics_dt);
+  EXPECT_DOUBLE_EQ(m->opt.impratio, defaults.impratio);
+  EXPECT_DOUBLE_EQ(m->opt.tolerance, defaults.solver_tolerance);
+  EXPECT_EQ(m->opt.noslip_iterations, defaults.noslip_iterations);
+  mj_deleteModel(m);
+}
+
+TEST(Go1ModelSolverTest, SolverOptionsComeFromTheSettings) {
+  SimSettings sim = FlatSim();
+  sim.noslip_iterations = 5;
+  sim.impratio = 100;
+  sim.solver_tolerance = 1e-8;
+  const MujocoGo1 robot(sim, RobotSettings{}, 0);
+  EXPECT_EQ(robot.model()->opt.noslip_iterations, 5);
+  EXPECT_DOUBLE_EQ(robot.model()->opt.impratio, 100);
+  EXPECT_DOUBLE_EQ(robot.model()->opt.tolerance, 1e-8);
+  sim.impratio = 0;
+  EXPECT_THROW(MujocoGo1(sim, RobotSettings{}, 0), InputError);
+  sim.impratio = 1;
+  sim.solver_tolerance = -1;
+  EXPECT_THROW(MujocoGo1(sim, RobotSettings{}, 0), InputError);
+}
+
+// Collision geoms are drawn themselves: a look-alike visual copy would make the collision driver test one
+// more geom pair per nearby body pair.
+TEST_F(Go1ModelTest, CollisionGeomsAreTheVisibleShapes) {
+  int visual_only = 0;
+  for (int g = 0; g < m_->ngeom; ++g) {
+    if (m_->geom_bodyid[g] == 0) continue;
+    EXPECT_EQ(m_->geom_group[g], 2) << "geom " << g;
+    if (m_->geom_contype[g] == 0 && m_->geom_conaffinity[g] == 0) ++visual_only;
+  }
+  EXPECT_LE(visual_only, 1);  // the head's front plate
 }
 
 TEST(Go1ModelTimestepTest, TimestepComesFromTheSettings) {

@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "aprl/core/error.h"
@@ -116,6 +119,113 @@ TEST_F(MujocoGo1Test, StandsUprightOnItsFeetHoldingTheNominalPose) {
         << mj_id2name(m, mjOBJ_GEOM, contact.geom2);
   }
   for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_GT(last_second_force[leg], 5.0) << kLegNames[leg];
+}
+
+// The random push is on by default: the robot stays upright on its own feet, trunk well off the ground.
+// (The rear calves may come down onto the ground under the push, with the reference's solver too.)
+TEST_F(MujocoGo1Test, StaysUprightUnderTheRandomPush) {
+  MujocoGo1& robot = MakeRobot();
+  robot.Reset(NominalPose());
+  const int steps = static_cast<int>(10.0 / robot.control_dt());
+  double lowest = 1, least_up = 1, last_second_force = 0;
+  for (int i = 0; i < steps; ++i) {
+    const RobotState s = robot.Act(NominalPose());
+    const Eigen::Vector4d& q = s.orientation;
+    least_up = std::min(least_up, 1 - 2 * (q[1] * q[1] + q[2] * q[2]));
+    if (i >= 20) lowest = std::min(lowest, robot.trunk_position().z());
+    if (i >= steps - 20) last_second_force += s.foot_force.sum() / 20;
+  }
+  const double weight = robot.total_mass() * 9.81;
+  std::cout << "pushed: lowest trunk z " << lowest << " m, feet carry " << last_second_force << " N of "
+            << weight << " N in the last second\n";
+  EXPECT_GT(least_up, std::cos(0.14));
+  EXPECT_GT(lowest, 0.20);
+  EXPECT_GT(last_second_force, 0.7 * weight);
+}
+
+// Loaded feet hold their place on the ground: the contact solver's friction, with noslip, must not let a
+// quiet stance creep. Measured over 4 s (from 1 s, when the drop has settled): the reference's solver
+// settings 0.3 mm, the defaults (one noslip pass) 5.9 mm, two passes 0.6 mm.
+TEST_F(MujocoGo1Test, StandingFeetStayWhereTheyAre) {
+  MujocoGo1& robot = MakeRobot(NoPush());
+  robot.Reset(NominalPose());
+  const mjModel* m = robot.model();
+  const auto feet = [&] {
+    std::array<Eigen::Vector2d, kNumLegs> xy;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const int g = mj_name2id(m, mjOBJ_GEOM, (std::string(kLegNames[leg]) + "_foot").c_str());
+      xy[leg] = Eigen::Map<const Eigen::Vector2d>(robot.data()->geom_xpos + 3 * g);
+    }
+    return xy;
+  };
+  for (int i = 0; i < 20; ++i) robot.Act(NominalPose());
+  const auto settled = feet();
+  for (int i = 0; i < 80; ++i) robot.Act(NominalPose());
+  const auto later = feet();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_LT((later[leg] - settled[leg]).norm(), 0.010) << kLegNames[leg];
+  }
+}
+
+// What the contact hook below saw: contacts between the trunk and a thigh or calf, on any substep.
+struct TrunkLegContacts {
+  int trunk = -1;
+  std::vector<int> leg_bodies;
+  int count = 0;
+  int substeps = 0;
+};
+TrunkLegContacts* g_trunk_leg = nullptr;
+
+// mjcb_control runs inside every mj_step2, when d->contact holds that substep's contacts.
+void CountTrunkLegContacts(const mjModel* m, mjData* d) {
+  if (g_trunk_leg == nullptr) return;
+  ++g_trunk_leg->substeps;
+  for (int c = 0; c < d->ncon; ++c) {
+    const int b1 = m->geom_bodyid[d->contact[c].geom1], b2 = m->geom_bodyid[d->contact[c].geom2];
+    for (const int leg : g_trunk_leg->leg_bodies) {
+      if ((b1 == g_trunk_leg->trunk && b2 == leg) || (b2 == g_trunk_leg->trunk && b1 == leg)) {
+        ++g_trunk_leg->count;
+      }
+    }
+  }
+}
+
+// go1.xml excludes trunk-thigh and trunk-calf contacts to save collision tests; this checks, with the
+// exclusions lifted, that such contacts indeed never happen, however wild the joint targets.
+TEST_F(MujocoGo1Test, TheTrunkNeverTouchesAThighOrCalf) {
+  MujocoGo1& robot = MakeRobot();
+  // the robot owns its model; lifting the exclusions in place is the point of this test
+  mjModel* m = const_cast<mjModel*>(robot.model());
+  ASSERT_EQ(m->nexclude, 2 * kNumLegs);
+  m->nexclude = 0;
+  TrunkLegContacts seen;
+  seen.trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    for (const char* part : {"_thigh", "_calf"}) {
+      seen.leg_bodies.push_back(mj_name2id(m, mjOBJ_BODY, (std::string(kLegNames[leg]) + part).c_str()));
+    }
+  }
+  g_trunk_leg = &seen;
+  mjcb_control = CountTrunkLegContacts;
+  robot.Reset(NominalPose());
+  Rng rng(19, "targets");
+  const JointVector lower = JointLowerLimits(), upper = JointUpperLimits();
+  for (int i = 0; i < 1200; ++i) {
+    JointVector target;
+    for (int j = 0; j < kNumJoints; ++j) {
+      // a third of the steps uniform over the joint ranges, the rest up to 1 rad around the nominal pose
+      target[j] = i % 3 == 0 ? rng.Uniform(lower[j], upper[j]) : NominalPose()[j] + rng.Uniform(-1.0, 1.0);
+    }
+    const RobotState s = robot.Act(target.cwiseMax(lower).cwiseMin(upper));
+    const Eigen::Vector4d& q = s.orientation;
+    if (robot.trunk_position().z() < 0.12 || 1 - 2 * (q[1] * q[1] + q[2] * q[2]) < 0.5) {
+      robot.Reset(NominalPose());
+    }
+  }
+  mjcb_control = nullptr;
+  g_trunk_leg = nullptr;
+  EXPECT_GT(seen.substeps, 1200 * robot.substeps() - 1);
+  EXPECT_EQ(seen.count, 0);
 }
 
 TEST_F(MujocoGo1Test, TorquesNeverExceedTheProtectedLimit) {
@@ -270,6 +380,8 @@ TEST_F(MujocoGo1Test, RestoreRejectsAStateOfAnotherSetting) {
   EXPECT_THROW(without.RestoreState({}), InputError);
 }
 
+// The delayed robot records every substep with sensors; the undelayed one skips the sensors on all but the
+// last substep, so equal readings (and joint states) also check that skipping them changes nothing.
 TEST_F(MujocoGo1Test, LatencyReturnsReadingsThatOld) {
   SimSettings late = NoPush();
   late.sensor_latency = 0.05;  // one control period

@@ -102,6 +102,10 @@ MujocoGo1::MujocoGo1(const SimSettings& sim, const RobotSettings& robot, uint64_
   model_->opt.timestep = sim_.physics_dt;
   if (sim_.noslip_iterations < 0) throw InputError("sim.noslip_iterations must not be negative");
   model_->opt.noslip_iterations = sim_.noslip_iterations;
+  if (!(sim_.impratio > 0)) throw InputError("sim.impratio must be positive");
+  model_->opt.impratio = sim_.impratio;
+  if (!(sim_.solver_tolerance >= 0)) throw InputError("sim.solver_tolerance must not be negative");
+  model_->opt.tolerance = sim_.solver_tolerance;
   const double ratio = robot_.control_dt / sim_.physics_dt;
   substeps_ = static_cast<int>(std::lround(ratio));
   if (substeps_ < 1 || std::abs(ratio - substeps_) > 1e-6 * ratio) {
@@ -187,18 +191,26 @@ RobotState MujocoGo1::Reset(const JointVector& pose) {
 
 RobotState MujocoGo1::Act(const JointVector& target) {
   if (!target.allFinite()) throw std::invalid_argument("MujocoGo1::Act: target is not finite");
-  const mjModel* m = model_.get();
+  mjModel* m = model_.get();
   mjData* d = data_.get();
   UpdatePush();
   for (int k = 0; k < substeps_; ++k) {
     const double p = std::min(robot_.interpolation_fraction * (k + 1) / substeps_, 1.0);
     set_point_ = prev_target_ + p * (target - prev_target_);
     ApplyPdTorque(set_point_);
+    // Without latency only the last substep's reading is ever returned, so the others skip the sensors
+    // (2% of a step). Sensors never feed back into the dynamics: the motion stays bit for bit the same.
+    const bool record = latency_steps_ > 0 || k == substeps_ - 1;
+    if (record) {
+      m->opt.disableflags &= ~mjDSBL_SENSOR;
+    } else {
+      m->opt.disableflags |= mjDSBL_SENSOR;
+    }
     // step2 then step1 (the reference's legacy step) leaves position and velocity sensors current
     mj_step2(m, d);
     if (k == substeps_ - 1) std::copy(d->qpos, d->qpos + m->nq, qpos_before_kinematics_.begin());
     mj_step1(m, d);
-    Record();
+    if (record) Record();
   }
   prev_target_ = target;
   return Delayed();

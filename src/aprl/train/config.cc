@@ -35,7 +35,11 @@ void AddSimKeys(ConfigSchema& s, SimSettings& c) {
   s.AddInt("sim.push_interval_steps", &c.push_interval_steps, 1, 1000000,
            "control steps between new push directions");
   s.AddInt("sim.noslip_iterations", &c.noslip_iterations, 0, 1000,
-           "MuJoCo noslip passes; 0 is about 2x faster but lets standing feet creep");
+           "MuJoCo noslip passes; 0 lets standing feet creep, each pass costs ~1/4 of a step");
+  s.AddDouble("sim.impratio", &c.impratio, 0.01, 1e6,
+              "frictional-to-normal contact impedance ratio; reference 100 (3x slower Newton)");
+  s.AddDouble("sim.solver_tolerance", &c.solver_tolerance, 0.0, 1.0,
+              "MuJoCo Newton solver tolerance; reference 1e-8");
 }
 
 void AddTaskKeys(ConfigSchema& s, TaskSettings& c) {
