@@ -1,5 +1,7 @@
 #include "aprl/eval/env_check.h"
 
+#include "aprl/task/walk_reward.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -35,7 +37,7 @@ TEST(EnvCheckTest, RunOnTheFlatSceneStands) {
   const EnvCheckReport r = RunEnvCheck(sim, RobotSettings{}, TaskSettings{}, RewardSettings{}, 0, settings);
   EXPECT_TRUE(r.stands) << StandingProblem(r, settings);
   EXPECT_EQ(r.obs_dim, 59);
-  EXPECT_EQ(r.reward_terms.size(), 6u);
+  EXPECT_EQ(r.reward_terms.size(), static_cast<size_t>(kNumRewardTerms));
   EXPECT_DOUBLE_EQ(r.hold_seconds, 1.5);
   const nlohmann::json j = ToJson(r);
   for (const char* key : {"obs_dim", "action_dim", "total_mass_kg", "trunk_height_m", "upright",

@@ -29,6 +29,10 @@ struct LimitsSettings {
   // written, where surprises on consecutive steps shrink A geometrically towards 0 (an untrained model is
   // surprised at almost every step); min_restart = start keeps A at or above A_start, like the released code.
   double min_restart = 0.0;
+  // Environment steps of training (after train.start_training) before a surprise may shrink the limit: the
+  // dynamics model's error only measures familiarity once it has learned the robot (measured here: the
+  // error falls from ~25 to ~0.5 in its first ~1000 updates). The released code's ema_at_falls ignores it.
+  int surprise_start = 1000;
   int reset_interval = 800000;  // ∇_M: networks re-initialised when steps since the last shrink (or
                                 // reset) × utd exceed this; 0 = never. 800 000 / utd 20 = 40 000 calm
                                 // steps, the paper's reset at 40k steps

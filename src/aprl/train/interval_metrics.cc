@@ -24,11 +24,30 @@ double Quantile(std::vector<double> values, double q) {
 double IntervalMetrics::Mean::value() const { return count > 0 ? sum / static_cast<double>(count) : kNaN; }
 
 std::vector<std::string> IntervalMetrics::Columns() {
-  std::vector<std::string> c = {"step", "episodes", "falls", "updates", "shrinks", "resets", "shrinks_in_interval",
-                                "episode_return", "episode_length", "forward_velocity", "soft_limit",
-                                "fraction_outside", "dynamics_error", "dynamics_error_median",
-                                "dynamics_error_p95", "critic_loss", "actor_loss", "penalty", "temperature",
-                                "entropy", "q_mean", "dynamics_loss", "safety_loss"};
+  std::vector<std::string> c = {"step",
+                                "episodes",
+                                "falls",
+                                "updates",
+                                "shrinks",
+                                "resets",
+                                "shrinks_in_interval",
+                                "episode_return",
+                                "episode_length",
+                                "forward_velocity",
+                                "soft_limit",
+                                "fraction_outside",
+                                "dynamics_error",
+                                "dynamics_error_median",
+                                "dynamics_error_p95",
+                                "dynamics_error_p99",
+                                "critic_loss",
+                                "actor_loss",
+                                "penalty",
+                                "temperature",
+                                "entropy",
+                                "q_mean",
+                                "dynamics_loss",
+                                "safety_loss"};
   for (std::string_view name : kRewardTermNames) c.push_back("reward_" + std::string(name));
   for (const char* timing : {"env_steps_per_s", "updates_per_s", "wall_s"}) c.push_back(timing);
   return c;
@@ -71,14 +90,30 @@ std::vector<double> IntervalMetrics::TakeRow(const RunCounters& counters, double
     error_mean /= static_cast<double>(dynamics_errors_.size());
   }
   const double seconds = std::max(interval_wall_seconds, 1e-9);
-  std::vector<double> row = {static_cast<double>(counters.step), static_cast<double>(counters.episodes),
-                             static_cast<double>(counters.falls), static_cast<double>(counters.updates),
-                             static_cast<double>(counters.shrinks), static_cast<double>(counters.resets),
-                             static_cast<double>(counters.shrinks - shrinks_at_start_), episode_return_.value(),
-                             episode_length_.value(), velocity_.value(), soft_limit_.value(), outside_.value(),
-                             error_mean, Quantile(dynamics_errors_, 0.5), Quantile(dynamics_errors_, 0.95),
-                             critic_loss_.value(), actor_loss_.value(), penalty_.value(), temperature_.value(),
-                             entropy_.value(), q_mean_.value(), dynamics_loss_.value(), safety_loss_.value()};
+  std::vector<double> row = {static_cast<double>(counters.step),
+                             static_cast<double>(counters.episodes),
+                             static_cast<double>(counters.falls),
+                             static_cast<double>(counters.updates),
+                             static_cast<double>(counters.shrinks),
+                             static_cast<double>(counters.resets),
+                             static_cast<double>(counters.shrinks - shrinks_at_start_),
+                             episode_return_.value(),
+                             episode_length_.value(),
+                             velocity_.value(),
+                             soft_limit_.value(),
+                             outside_.value(),
+                             error_mean,
+                             Quantile(dynamics_errors_, 0.5),
+                             Quantile(dynamics_errors_, 0.95),
+                             Quantile(dynamics_errors_, 0.99),
+                             critic_loss_.value(),
+                             actor_loss_.value(),
+                             penalty_.value(),
+                             temperature_.value(),
+                             entropy_.value(),
+                             q_mean_.value(),
+                             dynamics_loss_.value(),
+                             safety_loss_.value()};
   for (const Mean& t : terms_) row.push_back(t.value());
   row.push_back(static_cast<double>(velocity_.count) / seconds);
   row.push_back(static_cast<double>(critic_loss_.count) / seconds);
@@ -94,8 +129,9 @@ std::vector<double> IntervalMetrics::SaveState() const {
     s.push_back(m.sum);
     s.push_back(static_cast<double>(m.count));
   };
-  for (const Mean* m : {&velocity_, &soft_limit_, &outside_, &episode_return_, &episode_length_, &critic_loss_,
-                        &actor_loss_, &penalty_, &temperature_, &entropy_, &q_mean_, &dynamics_loss_, &safety_loss_}) {
+  for (const Mean* m :
+       {&velocity_, &soft_limit_, &outside_, &episode_return_, &episode_length_, &critic_loss_, &actor_loss_,
+        &penalty_, &temperature_, &entropy_, &q_mean_, &dynamics_loss_, &safety_loss_}) {
     add(*m);
   }
   s.push_back(static_cast<double>(terms_.size()));
@@ -123,7 +159,8 @@ void IntervalMetrics::RestoreState(const std::vector<double>& s) {
                      &m.dynamics_loss_, &m.safety_loss_}) {
     read(*mean);
   }
-  if (static_cast<size_t>(next()) != m.terms_.size()) throw InputError("metrics state has other reward terms");
+  if (static_cast<size_t>(next()) != m.terms_.size())
+    throw InputError("metrics state has other reward terms");
   for (Mean& t : m.terms_) read(t);
   const size_t errors = static_cast<size_t>(next());
   for (size_t k = 0; k < errors; ++k) m.dynamics_errors_.push_back(next());

@@ -45,8 +45,9 @@ void CheckFinite(const UpdateInfo& info, int64_t step) {
 }
 
 void CheckFiniteWeights(DroqAgent& agent, int64_t step) {
-  for (const ParameterList* params : {&agent.actor().network().parameters(), &agent.critics().critic(0).parameters(),
-                                      &agent.dynamics().network().parameters()}) {
+  for (const ParameterList* params :
+       {&agent.actor().network().parameters(), &agent.critics().critic(0).parameters(),
+        &agent.dynamics().network().parameters()}) {
     for (const Parameter* p : *params) {
       if (!p->value.allFinite()) {
         throw TrainingDiverged("weight " + p->name + " is not finite at step " + std::to_string(step) +
@@ -79,9 +80,11 @@ Trainer::Trainer(const Config& config, const std::filesystem::path& run_dir,
       run_dir_(run_dir),
       log_(std::move(log)),
       robot_(ResolvedSim(config), config.robot, static_cast<uint64_t>(config.run.seed)),
-      task_(robot_, config.task, config.reward, config.robot.control_dt, static_cast<uint64_t>(config.run.seed)),
+      task_(robot_, config.task, config.reward, config.robot.control_dt,
+            static_cast<uint64_t>(config.run.seed)),
       agent_(kObservationDim, kActionDim, config.agent, static_cast<uint64_t>(config.run.seed)),
-      buffer_(config.agent.replay_capacity, kObservationDim, kActionDim, static_cast<uint64_t>(config.run.seed)),
+      buffer_(config.agent.replay_capacity, kObservationDim, kActionDim,
+              static_cast<uint64_t>(config.run.seed)),
       soft_limit_(config.limits),
       action_limits_(config.limits, Span(task_.action_pipeline().rescale().lower()),
                      Span(task_.action_pipeline().rescale().upper())),
@@ -89,7 +92,8 @@ Trainer::Trainer(const Config& config, const std::filesystem::path& run_dir,
       warmup_rng_(static_cast<uint64_t>(config.run.seed), "warmup"),
       checkpoints_(run_dir, config.train.keep_checkpoints),
       progress_(terminal) {
-  if (config.safety.weight > 0) safety_ = std::make_unique<Safety>(config, static_cast<uint64_t>(config.run.seed));
+  if (config.safety.weight > 0)
+    safety_ = std::make_unique<Safety>(config, static_cast<uint64_t>(config.run.seed));
   observation_ = task_.Reset();
 }
 
@@ -114,7 +118,8 @@ void Trainer::Step() {
   const double soft_limit = soft_limit_.value();
   const Eigen::VectorXf action = action_limits_.Constrain(ChooseAction(soft_limit), soft_limit);
   if (!action.allFinite()) {
-    throw TrainingDiverged("the policy produced a non-finite action at step " + std::to_string(counters_.step) +
+    throw TrainingDiverged("the policy produced a non-finite action at step " +
+                           std::to_string(counters_.step) +
                            "; nothing was sent to the robot, the last good checkpoint is kept");
   }
   const StepResult result = task_.Step(action);
@@ -122,14 +127,19 @@ void Trainer::Step() {
   buffer_.Insert(observation_.data(), action.data(), static_cast<float>(result.reward), fell ? 0.0f : 1.0f,
                  result.observation.data());
 
-  // Algorithm 1: the regularisation is updated from the newest transition before the gradient steps. Before
-  // training starts the model has seen nothing, so its error says nothing about familiarity: no shrink then.
+  // Algorithm 1: the regularisation is updated from the newest transition before the gradient steps.
+  const LimitsSettings& limits = config_.limits;
   const bool learning = counters_.step >= config_.train.start_training;
   double error = surprise_.NewestError(agent_.dynamics(), observation_, action, result.observation);
   interval_.AddDynamicsError(error);
-  if (config_.limits.error_signal == "ema_at_falls") error = fell ? surprise_.RecentError(agent_.dynamics(), buffer_) : 0;
-  const SoftLimitEvent event = soft_limit_.Observe(learning ? error : 0.0, fell && learning, config_.agent.utd);
-  if (learning) Update();
+  bool surprise_counts = counters_.step >= config_.train.start_training + limits.surprise_start;
+  if (limits.error_signal == "ema_at_falls") {
+    // The released code checks its EMA at every fall, from the first step on.
+    error = fell ? surprise_.RecentError(agent_.dynamics(), buffer_) : 0.0;
+    surprise_counts = true;
+  }
+  const SoftLimitEvent event = soft_limit_.Observe(surprise_counts ? error : 0.0, fell, config_.agent.utd);
+  if (learning) Update(event.soft_limit);
   if (event.reset_networks) {
     agent_.Reinitialize();
     if (safety_) safety_->critic.Reinitialize();
@@ -155,9 +165,9 @@ void Trainer::Step() {
   }
 }
 
-void Trainer::Update() {
+void Trainer::Update(double soft_limit) {
   buffer_.Sample(agent_.samples_per_update(), &batch_);
-  const ActionPenalty* penalty = action_limits_.Penalty(soft_limit_.value());
+  const ActionPenalty* penalty = action_limits_.Penalty(soft_limit);
   if (safety_) {
     safety_->sum.set(penalty, &safety_->penalty);
     penalty = &safety_->sum;
@@ -166,12 +176,15 @@ void Trainer::Update() {
   CheckFinite(info, counters_.step);
   interval_.AddUpdate(info);
   // After the agent's step, so a' for the fall critic's target comes from the updated actor.
-  if (safety_) interval_.AddSafetyLoss(safety_->critic.UpdateFromAgentBatch(batch_, config_.agent.batch_size, agent_.actor()));
+  if (safety_)
+    interval_.AddSafetyLoss(
+        safety_->critic.UpdateFromAgentBatch(batch_, config_.agent.batch_size, agent_.actor()));
   ++counters_.updates;
 }
 
 bool Trainer::Run(const std::atomic<bool>& stop, int64_t pause_at) {
-  if (!metrics_writer_) metrics_writer_ = std::make_unique<MetricsWriter>(run_dir_ / kMetricsFile, IntervalMetrics::Columns());
+  if (!metrics_writer_)
+    metrics_writer_ = std::make_unique<MetricsWriter>(run_dir_ / kMetricsFile, IntervalMetrics::Columns());
   session_start_ = interval_start_ = Now();
   wall_at_session_start_ = counters_.wall_seconds;
   steps_at_session_start_ = counters_.step;
@@ -207,13 +220,15 @@ void Trainer::ShowProgress(bool force) {
   if (!force && now - last_progress_ < 1.0) return;
   last_progress_ = now;
   const double elapsed = now - session_start_;
-  const double rate = elapsed > 0 ? static_cast<double>(counters_.step - steps_at_session_start_) / elapsed : 0;
+  const double rate =
+      elapsed > 0 ? static_cast<double>(counters_.step - steps_at_session_start_) / elapsed : 0;
   const double eta = rate > 0 ? static_cast<double>(config_.train.steps - counters_.step) / rate : 0;
   char text[256];
-  std::snprintf(text, sizeof(text), "step %lld/%d | %.1f steps/s | ETA %s | return %.1f | v %.2f m/s | A %.3f | falls %lld",
-                static_cast<long long>(counters_.step), config_.train.steps, rate, FormatDuration(eta).c_str(),
-                interval_.episode_return(), interval_.forward_velocity(), soft_limit_.value(),
-                static_cast<long long>(counters_.falls));
+  std::snprintf(text, sizeof(text),
+                "step %lld/%d | %.1f steps/s | ETA %s | return %.1f | v %.2f m/s | A %.3f | falls %lld",
+                static_cast<long long>(counters_.step), config_.train.steps, rate,
+                FormatDuration(eta).c_str(), interval_.episode_return(), interval_.forward_velocity(),
+                soft_limit_.value(), static_cast<long long>(counters_.falls));
   progress_.Show(text);
 }
 

@@ -6,9 +6,8 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "aprl/agent/droq_agent.h"
 #include "aprl/agent/replay_buffer.h"
@@ -36,8 +35,8 @@ class Trainer {
  public:
   // A trainer for the run folder `run_dir` (created by CreateRunFolder) with `config`. `log` gets progress
   // lines and notices; `terminal` chooses an updating progress line over plain lines.
-  Trainer(const Config& config, const std::filesystem::path& run_dir, std::function<void(const std::string&)> log,
-          bool terminal);
+  Trainer(const Config& config, const std::filesystem::path& run_dir,
+          std::function<void(const std::string&)> log, bool terminal);
   ~Trainer();
 
   // Continues from the newest valid checkpoint of the run folder, if there is one; returns its step (0 when
@@ -62,7 +61,8 @@ class Trainer {
 
   void Step();
   Eigen::VectorXf ChooseAction(double soft_limit);
-  void Update();
+  // One agent update with the actor penalised at `soft_limit` (the step's A of Algorithm 1 line 8).
+  void Update(double soft_limit);
   void EndInterval();
   void SaveCheckpoint();
   void LoadCheckpoint(const std::filesystem::path& checkpoint);
