@@ -46,7 +46,9 @@ class DynamicsSurpriseTest : public ::testing::Test {
 };
 
 TEST_F(DynamicsSurpriseTest, WithoutNormalisationItIsTheModelsMeanSquaredError) {
-  DynamicsSurprise surprise(LimitsSettings{}, kObs);
+  LimitsSettings settings;
+  settings.error_normalization = "none";
+  DynamicsSurprise surprise(settings, kObs);
   Eigen::VectorXf s, a, next;
   for (int t = 0; t < 5; ++t) {
     Transition(t, s, a, next);

@@ -20,8 +20,11 @@ struct LimitsSettings {
   // the released code's EMA (factor 0.5) of the error over the latest 256 transitions, checked at falls.
   std::string error_signal = "newest";
   // Per-dimension scale of the squared error: "none", or "observation_std" = each dimension divided by the
-  // running standard deviation of that observation dimension (torques and angles then weigh alike).
-  std::string error_normalization = "none";
+  // running standard deviation of that observation dimension (torques and angles then weigh alike). The
+  // default, because the raw error is dominated by torques and joint velocities: measured here, a trained
+  // model's raw error has median 0.5–0.9 and p95 1.2–2.7 (any Δ_M is then crossed by routine steps), its
+  // normalised error median 0.2–0.3 and p95 0.55–0.8 while walking, so Δ_M = 1.5 marks real surprises.
+  std::string error_normalization = "observation_std";
   double shrink_threshold = 1.5;    // Δ_M
   double shrink_factor = 0.9;       // on surprise growth restarts from factor · A (Algorithm 1 line 11)
   bool restart_from_start = false;  // the released code restarts from A_start instead
