@@ -1,27 +1,13 @@
 // The update loop must not touch the heap once its workspaces exist (perf_notes.md: freed packing buffers
-// cost a page-fault storm). malloc is interposed here to count calls while a flag is set.
-#include <malloc.h>
-
-#include <atomic>
-#include <cstdlib>
+// cost a page-fault storm). malloc calls are counted by
+// testing/malloc_counter.h.
 
 #include <gtest/gtest.h>
 
 #include "aprl/agent/droq_agent.h"
 #include "aprl/agent/replay_buffer.h"
 #include "aprl/limits/hinge_penalty.h"
-
-extern "C" void* __libc_malloc(size_t size);
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-extern "C" void* malloc(size_t size) {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
+#include "testing/malloc_counter.h"
 
 namespace aprl {
 namespace {
@@ -43,14 +29,16 @@ TEST(AllocationTest, UpdateAndSamplingDoNotAllocateAfterWarmUp) {
     buffer.Sample(agent.samples_per_update(), &batch);
     agent.Update(batch, &penalty);
   }
-  allocations = 0;
-  counting = true;
-  for (int i = 0; i < 2; ++i) {
-    buffer.Sample(agent.samples_per_update(), &batch);
-    agent.Update(batch, &penalty);
+  long calls = 0;
+  {
+    const testing::MallocCounter counter;
+    for (int i = 0; i < 2; ++i) {
+      buffer.Sample(agent.samples_per_update(), &batch);
+      agent.Update(batch, &penalty);
+    }
+    calls = counter.calls();
   }
-  counting = false;
-  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_EQ(calls, 0);
 }
 
 }  // namespace

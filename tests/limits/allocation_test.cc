@@ -1,26 +1,12 @@
 // The limits' per-step work (surprise signal, soft limit, penalty, clipping, random actions) must not touch
-// the heap once warmed up. malloc is interposed here to count calls while a flag is set.
+// the heap once warmed up. malloc calls are counted by
+// testing/malloc_counter.h.
 #include <gtest/gtest.h>
-#include <malloc.h>
-
-#include <atomic>
-#include <cstdlib>
 
 #include "aprl/limits/action_limits.h"
 #include "aprl/limits/dynamics_surprise.h"
 #include "aprl/limits/soft_limit.h"
-
-extern "C" void* __libc_malloc(size_t size);
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-extern "C" void* malloc(size_t size) {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
+#include "testing/malloc_counter.h"
 
 namespace aprl {
 namespace {
@@ -59,11 +45,13 @@ TEST(LimitsAllocationTest, PerStepWorkDoesNotAllocateAfterWarmUp) {
     s = next;
   };
   for (int t = 0; t < 300; ++t) step(t);  // the recent batch reaches its 256 transitions
-  allocations = 0;
-  counting = true;
-  for (int t = 300; t < 310; ++t) step(t);
-  counting = false;
-  EXPECT_EQ(allocations.load(), 0);
+  long calls = 0;
+  {
+    const testing::MallocCounter counter;
+    for (int t = 300; t < 310; ++t) step(t);
+    calls = counter.calls();
+  }
+  EXPECT_EQ(calls, 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

@@ -30,25 +30,6 @@ ParameterList Weights(DroqAgent& agent) {
   return all;
 }
 
-std::string RngText(const Rng::State& s) {
-  return std::to_string(s[0]) + " " + std::to_string(s[1]) + " " + std::to_string(s[2]) + " " + std::to_string(s[3]);
-}
-
-Rng::State ParseRng(const std::string& text, const std::string& origin) {
-  Rng::State s;
-  size_t pos = 0;
-  try {
-    for (auto& word : s) {
-      size_t used = 0;
-      word = std::stoull(text.substr(pos), &used);
-      pos += used;
-    }
-  } catch (const std::exception&) {
-    throw InputError(origin + ": malformed generator state '" + text + "'");
-  }
-  return s;
-}
-
 std::map<std::string, std::string> Shapes(DroqAgent& agent) {
   auto widths = [](const std::vector<int>& w) {
     std::string s;
@@ -113,7 +94,7 @@ void SaveAgentState(DroqAgent& agent, const std::filesystem::path& path) {
     AddTensors(p, adam->second_moments(), "adam_v/", tensors);
     metadata["adam_steps/" + p.front()->name] = std::to_string(adam->steps());
   }
-  for (auto& [name, rng] : agent.generators()) metadata["rng/" + name] = RngText(rng->state());
+  for (auto& [name, rng] : agent.generators()) metadata["rng/" + name] = RngStateText(rng->state());
   SaveSafetensors(path, tensors, metadata);
 }
 
@@ -138,7 +119,7 @@ void LoadAgent(DroqAgent& agent, const std::filesystem::path& path) {
   for (auto& [name, rng] : agent.generators()) {
     const auto it = metadata.find("rng/" + name);
     if (it == metadata.end()) throw InputError(origin + ": generator state rng/" + name + " is missing");
-    rng->set_state(ParseRng(it->second, origin));
+    rng->set_state(ParseRngState(it->second, origin));
   }
 }
 

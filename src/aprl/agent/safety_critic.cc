@@ -28,26 +28,6 @@ std::string Widths(const std::vector<int>& w) {
   return s;
 }
 
-std::string RngText(const Rng::State& s) {
-  return std::to_string(s[0]) + " " + std::to_string(s[1]) + " " + std::to_string(s[2]) + " " +
-         std::to_string(s[3]);
-}
-
-Rng::State ParseRng(const std::string& text, const std::string& origin) {
-  Rng::State s;
-  size_t pos = 0;
-  try {
-    for (auto& word : s) {
-      size_t used = 0;
-      word = std::stoull(text.substr(pos), &used);
-      pos += used;
-    }
-  } catch (const std::exception&) {
-    throw InputError(origin + ": malformed generator state '" + text + "'");
-  }
-  return s;
-}
-
 ParameterList Weights(SafetyCritic& critic) {
   ParameterList all = critic.network().parameters();
   const ParameterList& t = critic.target().parameters();
@@ -221,7 +201,7 @@ void AddSafetyCriticTensors(SafetyCritic& critic, bool training_state, TensorMap
   AddTensors(p, adam.first_moments(), "adam_m/", tensors);
   AddTensors(p, adam.second_moments(), "adam_v/", tensors);
   metadata["adam_steps/" + p.front()->name] = std::to_string(adam.steps());
-  for (auto& [key, rng] : Generators(critic)) metadata[key] = RngText(rng->state());
+  for (auto& [key, rng] : Generators(critic)) metadata[key] = RngStateText(rng->state());
 }
 
 void ReadSafetyCriticTensors(SafetyCritic& critic, const TensorMap& tensors,
@@ -250,7 +230,7 @@ void ReadSafetyCriticTensors(SafetyCritic& critic, const TensorMap& tensors,
   for (auto& [key, rng] : Generators(critic)) {
     const auto it = metadata.find(key);
     if (it == metadata.end()) throw InputError(origin + ": generator state " + key + " is missing");
-    rng->set_state(ParseRng(it->second, origin));
+    rng->set_state(ParseRngState(it->second, origin));
   }
 }
 

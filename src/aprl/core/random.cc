@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include <Eigen/Core>
+
+#include "aprl/core/error.h"
 
 namespace aprl {
 namespace {
@@ -78,6 +81,28 @@ void Rng::FillNormal(float* out, int n) {
       if (start + 2 * i + 1 < n) out[start + 2 * i + 1] = s[i];
     }
   }
+}
+
+std::string RngStateText(const Rng::State& s) {
+  return std::to_string(s[0]) + " " + std::to_string(s[1]) + " " + std::to_string(s[2]) + " " + std::to_string(s[3]);
+}
+
+Rng::State ParseRngState(const std::string& text, const std::string& origin) {
+  Rng::State s;
+  size_t pos = 0;
+  try {
+    for (auto& word : s) {
+      size_t used = 0;
+      word = std::stoull(text.substr(pos), &used);
+      pos += used;
+    }
+  } catch (const std::exception&) {
+    throw InputError(origin + ": malformed generator state '" + text + "'");
+  }
+  if (text.find_first_not_of(" ", pos) != std::string::npos) {
+    throw InputError(origin + ": malformed generator state '" + text + "'");
+  }
+  return s;
 }
 
 uint64_t Rng::Below(uint64_t n) {

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace aprl {
@@ -34,5 +35,10 @@ class Rng {
  private:
   State state_;
 };
+
+// The state as four decimal words and back, for text formats (safetensors metadata); ParseRngState throws
+// InputError naming `origin` (the file) for text that is not four 64-bit decimal words.
+std::string RngStateText(const Rng::State& state);
+Rng::State ParseRngState(const std::string& text, const std::string& origin);
 
 }  // namespace aprl

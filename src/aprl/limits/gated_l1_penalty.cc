@@ -10,10 +10,10 @@ void GatedL1Penalty::Evaluate(const Eigen::MatrixXf& /*observations*/, const Eig
   for (Eigen::Index j = 0; j < n; ++j) {
     const auto a = actions.col(j).array();
     // Strict, as coded: a sample exactly on the limit is inside.
-    const bool outside = (a.abs() > soft_limit_).any();
+    const bool outside = (a.abs() > soft_limit()).any();
     if (outside) {
-      penalty[j] = weight_ * a.abs().sum();
-      gradient.col(j) = weight_ * a.sign().matrix();
+      penalty[j] = weight() * a.abs().sum();
+      gradient.col(j) = weight() * a.sign().matrix();
     } else {
       penalty[j] = 0.0f;
       gradient.col(j).setZero();

@@ -8,20 +8,12 @@ namespace aprl {
 
 class GatedL1Penalty : public SoftLimitPenalty {
  public:
-  GatedL1Penalty(float weight, float soft_limit) : weight_(weight), soft_limit_(soft_limit) {}
+  using SoftLimitPenalty::SoftLimitPenalty;
 
   // For a violating sample (any |aᵢ| > A) the penalty is σ‖a‖₁ and the gradient σ·sign(aᵢ) on every
   // dimension; the gate itself carries no gradient, as in the released code. Otherwise both are 0.
   void Evaluate(const Eigen::MatrixXf& observations, const Eigen::MatrixXf& actions,
                 Eigen::RowVectorXf& penalty, Eigen::MatrixXf& gradient) const override;
-
-  void set_soft_limit(float soft_limit) override { soft_limit_ = soft_limit; }
-  float soft_limit() const { return soft_limit_; }
-  float weight() const { return weight_; }
-
- private:
-  float weight_;      // σ
-  float soft_limit_;  // A
 };
 
 }  // namespace aprl

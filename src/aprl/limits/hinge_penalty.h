@@ -8,19 +8,11 @@ namespace aprl {
 
 class HingePenalty : public SoftLimitPenalty {
  public:
-  HingePenalty(float weight, float soft_limit) : weight_(weight), soft_limit_(soft_limit) {}
+  using SoftLimitPenalty::SoftLimitPenalty;
 
   // Gradient σ·sign(aᵢ) where |aᵢ| > A, else 0 (the kink at |aᵢ| = A takes the inside value).
   void Evaluate(const Eigen::MatrixXf& observations, const Eigen::MatrixXf& actions,
                 Eigen::RowVectorXf& penalty, Eigen::MatrixXf& gradient) const override;
-
-  void set_soft_limit(float soft_limit) override { soft_limit_ = soft_limit; }
-  float soft_limit() const { return soft_limit_; }
-  float weight() const { return weight_; }
-
- private:
-  float weight_;      // σ
-  float soft_limit_;  // A
 };
 
 }  // namespace aprl
