@@ -57,23 +57,27 @@ TEST(ActionLimitsTest, HardClipsAtLimitSoftAndNoneLeaveActionAlone) {
   EXPECT_EQ(Make("none").Constrain(a, 0.4), a);
 }
 
-TEST(ActionLimitsTest, BoxIsNominalPlusMinusRangeInJointSpace) {
+TEST(ActionLimitsTest, BoxIsNominalPlusActionTimesRangeInJointSpace) {
   const ActionRescale rescale(1.0);
   const ActionLimits box = Make("box");
   const LimitsSettings defaults;
-  // The extreme actions, clipped to the box, reach exactly nominal ± r_j after the task's rescale.
-  const JointVector up = rescale.ToJointTarget(box.Constrain(Eigen::VectorXf::Ones(kNumJoints), 0.4));
-  const JointVector down = rescale.ToJointTarget(box.Constrain(-Eigen::VectorXf::Ones(kNumJoints), 0.4));
-  for (int j = 0; j < kNumJoints; ++j) {
-    EXPECT_NEAR(up[j] - NominalPose()[j], defaults.restricted_range[j % 3], 1e-6) << j;
-    EXPECT_NEAR(NominalPose()[j] - down[j], defaults.restricted_range[j % 3], 1e-6) << j;
+  // The whole policy range is the box: a reaches nominal + a · r_j after the task's rescale, on both sides.
+  for (const float a : {-1.0f, -0.5f, 0.25f, 1.0f}) {
+    const Eigen::VectorXf action = Eigen::VectorXf::Constant(kNumJoints, a);
+    const JointVector target = rescale.ToJointTarget(box.Executed(action));
+    for (int j = 0; j < kNumJoints; ++j) {
+      EXPECT_NEAR(target[j] - NominalPose()[j], a * defaults.restricted_range[j % 3], 1e-6) << a << " " << j;
+    }
   }
   // FR hip: 0.2 rad of the 0.947 rad below and 1.147 rad above the nominal pose.
   EXPECT_NEAR(box.box_lower()[0], -0.2f / 0.947f, 1e-6f);
   EXPECT_NEAR(box.box_upper()[0], 0.2f / 1.147f, 1e-6f);
-  // Inside the box the action is unchanged, and the limit A plays no part.
-  const Eigen::VectorXf small = Eigen::VectorXf::Constant(kNumJoints, 0.05f);
-  EXPECT_EQ(box.Constrain(small, 0.01), small);
+  // The stored action is the policy's own, and the limit A plays no part.
+  const Eigen::VectorXf a = Eigen::VectorXf::LinSpaced(kNumJoints, -1.0f, 1.0f);
+  EXPECT_EQ(box.Constrain(a, 0.01), a);
+  // The other modes execute what they store.
+  EXPECT_EQ(Make("hard").Executed(a), a);
+  EXPECT_EQ(Make("soft").Executed(a), a);
 }
 
 TEST(ActionLimitsTest, BoxCapsAtTheActionSpace) {
@@ -112,21 +116,19 @@ TEST(ActionLimitsTest, RandomActionsStayInRangeAndEnlargeFifteenPercentOfTheTime
     EXPECT_LE(Make("soft").RandomAction(0.2, 0.0, rng).cwiseAbs().maxCoeff(), 0.2f);
 }
 
-TEST(ActionLimitsTest, RandomActionsOfBoxAndNone) {
-  const ActionLimits box = Make("box");
-  const ActionLimits none = Make("none");
-  Rng rng(7, "test");
-  float none_largest = 0;
-  for (int i = 0; i < 5000; ++i) {
-    const Eigen::VectorXf a = box.RandomAction(0.3, 0.15, rng);
-    ASSERT_EQ(a.size(), kNumJoints);
-    EXPECT_TRUE((a.array() >= box.box_lower().array()).all());
-    EXPECT_TRUE((a.array() <= box.box_upper().array()).all());
-    const Eigen::VectorXf b = none.RandomAction(0.3, 0.15, rng);
-    EXPECT_LE(b.cwiseAbs().maxCoeff(), 1.0f);
-    none_largest = std::max(none_largest, b.cwiseAbs().maxCoeff());
+TEST(ActionLimitsTest, RandomActionsOfBoxAndNoneSpanTheirWholeActionSpace) {
+  for (const std::string mode : {"box", "none"}) {
+    const ActionLimits limits = Make(mode);
+    Rng rng(7, "test");
+    float largest = 0;
+    for (int i = 0; i < 5000; ++i) {
+      const Eigen::VectorXf a = limits.RandomAction(0.3, 0.15, rng);
+      ASSERT_EQ(a.size(), kNumJoints);
+      EXPECT_LE(a.cwiseAbs().maxCoeff(), 1.0f) << mode;
+      largest = std::max(largest, a.cwiseAbs().maxCoeff());
+    }
+    EXPECT_GT(largest, 0.99f) << mode;  // the limit A does not apply
   }
-  EXPECT_GT(none_largest, 0.99f);  // the limit A does not apply
 }
 
 TEST(ActionLimitsTest, FractionOutsideCountsEntriesBeyondLimit) {

@@ -5,6 +5,7 @@
 
 #include "aprl/robot/mujoco_go1.h"
 #include "aprl/task/go1_walk_task.h"
+#include "aprl/train/run_action_limits.h"
 
 namespace aprl {
 
@@ -14,12 +15,14 @@ PolicyEvalResult EvaluatePolicy(const Config& config, DroqAgent& agent, double s
   const uint64_t seed = static_cast<uint64_t>(config.run.seed) + 1;
   MujocoGo1 robot(sim, config.robot, seed);
   Go1WalkTask task(robot, config.task, config.reward, config.robot.control_dt, seed);
+  // The method's action space (restricted's box) applies at evaluation as in training.
+  const ActionLimits limits = RunActionLimits(config.limits, task.action_pipeline().rescale());
   PolicyEvalResult result;
   const int64_t steps = std::llround(seconds / config.robot.control_dt);
   Eigen::VectorXf observation = task.Reset();
   double velocity_sum = 0, start_x = robot.trunk_position().x();
   for (int64_t i = 0; i < steps; ++i) {
-    const StepResult step = task.Step(agent.DeterministicAction(observation));
+    const StepResult step = task.Step(limits.Executed(agent.DeterministicAction(observation)));
     velocity_sum += step.diagnostics.forward_velocity;
     observation = step.observation;
     if (step.terminated || step.truncated) {

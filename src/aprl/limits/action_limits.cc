@@ -69,9 +69,13 @@ void ActionLimits::ConstrainInPlace(Eigen::Ref<Eigen::VectorXf> action, double s
   if (mode_ == Mode::kHard) {
     const auto a = static_cast<float>(soft_limit);
     action = action.cwiseMax(-a).cwiseMin(a);
-  } else if (mode_ == Mode::kBox) {
-    action = action.cwiseMax(box_lower_).cwiseMin(box_upper_);
   }
+}
+
+Eigen::VectorXf ActionLimits::Executed(const Eigen::VectorXf& action) const {
+  if (mode_ != Mode::kBox) return action;
+  // Linear on each side of a = 0, like the task's rescale, so a maps to nominal + a · r_j.
+  return (action.array() >= 0).select(action.cwiseProduct(box_upper_), -action.cwiseProduct(box_lower_));
 }
 
 Eigen::VectorXf ActionLimits::Constrain(const Eigen::VectorXf& action, double soft_limit) const {
@@ -93,10 +97,6 @@ void ActionLimits::RandomActionInto(double soft_limit, double exploration_eps, R
       break;
     }
     case Mode::kBox:
-      for (Eigen::Index j = 0; j < n; ++j) {
-        action[j] = static_cast<float>(rng.Uniform(box_lower_[j], box_upper_[j]));
-      }
-      break;
     case Mode::kNone:
       for (Eigen::Index j = 0; j < n; ++j) action[j] = static_cast<float>(rng.Uniform(-1.0, 1.0));
       break;

@@ -1,5 +1,5 @@
 // The method-specific parts of acting under limits: the penalty the actor is trained with, the clipping of
-// executed actions (hard_constraint, restricted) and the warm-up's random actions.
+// actions (hard_constraint), the restricted action space (restricted) and the warm-up's random actions.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,13 +24,17 @@ class ActionLimits {
   // The penalty for the actor at limit A, or null when the mode has none (box, none, hard). The returned
   // object is owned here and its limit changes with the next call.
   const ActionPenalty* Penalty(double soft_limit);
-  // The action actually executed (and stored) for a policy action at limit A: hard clips to ±A, box to the
-  // restricted box, soft and none leave it unchanged.
+  // The action stored (and learned from) for a policy action at limit A: hard clips to ±A, the other modes
+  // leave it unchanged.
   Eigen::VectorXf Constrain(const Eigen::VectorXf& action, double soft_limit) const;
   // The same in place, without allocating (the per-step path).
   void ConstrainInPlace(Eigen::Ref<Eigen::VectorXf> action, double soft_limit) const;
+  // The action sent to the task for a stored action. In box mode the policy's whole range [−1, 1] spans the
+  // restricted box (a = ±1 reaches nominal ± r_j), as in the prior system whose action space was the box:
+  // clipping the policy instead leaves the critic untrained where the policy acts. Identity otherwise.
+  Eigen::VectorXf Executed(const Eigen::VectorXf& action) const;
   // A warm-up action: uniform in the allowed range (soft and hard modes: ±A, or ±min(1, 1.5 A) with
-  // probability exploration_eps; box: the box; none: [−1, 1]).
+  // probability exploration_eps; box and none: [−1, 1], which box mode executes inside the box).
   Eigen::VectorXf RandomAction(double soft_limit, double exploration_eps, Rng& rng) const;
   // The same into `action` (resized to the action size only if needed).
   void RandomActionInto(double soft_limit, double exploration_eps, Rng& rng, Eigen::VectorXf& action) const;

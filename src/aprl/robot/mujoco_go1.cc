@@ -165,6 +165,18 @@ void MujocoGo1::LookUpElements() {
   }
 }
 
+std::string MujocoGo1::TakeWarnings() {
+  std::string text;
+  for (int i = 0; i < mjNWARNING; ++i) {
+    const int count = data_->warning[i].number;
+    if (count > warnings_seen_[i]) {
+      text += (text.empty() ? "" : "; ") + std::string(mju_warningText(i, data_->warning[i].lastinfo));
+    }
+    warnings_seen_[i] = count;
+  }
+  return text;
+}
+
 RobotState MujocoGo1::Reset(const JointVector& pose) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
@@ -186,6 +198,7 @@ RobotState MujocoGo1::Reset(const JointVector& pose) {
   next_ = 0;
   count_ = 0;
   Record();
+  TakeWarnings();  // mj_resetData cleared the counts
   return Delayed();
 }
 
@@ -343,6 +356,7 @@ void MujocoGo1::RestoreState(const std::vector<double>& state) {
   // recomputes what the last mj_step1 did (renormalising the quaternion the same way); unlike mj_forward
   // it leaves qacc_warmstart as saved
   mj_step1(m, d);
+  TakeWarnings();  // the counts are not part of the state
 }
 
 }  // namespace aprl

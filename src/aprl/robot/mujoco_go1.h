@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "aprl/core/random.h"
@@ -40,6 +41,9 @@ class MujocoGo1 : public Robot {
   // Horizontal push force on the trunk now, N, world frame.
   Eigen::Vector3d push_force() const { return push_force_; }
   int substeps() const { return substeps_; }
+  // The MuJoCo warnings raised since the last call, as text ("" when none). A warning such as a bad
+  // acceleration means MuJoCo reset its own state mid-step: the step's transition is not physical.
+  std::string TakeWarnings();
   int latency_steps() const { return latency_steps_; }
 
   // Everything that determines the future of the simulation, as a flat vector for checkpoints (valid after
@@ -80,6 +84,7 @@ class MujocoGo1 : public Robot {
   int root_qpos_ = -1;
   int root_dof_ = -1;
   std::array<int, kNumJoints> qpos_adr_{};
+  std::array<int, mjNWARNING> warnings_seen_{};  // d->warning[i].number at the last TakeWarnings
   std::array<int, kNumJoints> dof_adr_{};
   std::array<int, kNumJoints> actuator_{};
   int quat_adr_ = -1;

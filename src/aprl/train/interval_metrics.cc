@@ -30,6 +30,7 @@ std::vector<std::string> IntervalMetrics::Columns() {
                                 "updates",
                                 "shrinks",
                                 "resets",
+                                "sim_warnings",
                                 "shrinks_in_interval",
                                 "episode_return",
                                 "episode_length",
@@ -56,9 +57,12 @@ std::vector<std::string> IntervalMetrics::Columns() {
 void IntervalMetrics::AddStep(double forward_velocity, const RewardTerms& terms, double soft_limit,
                               const Eigen::VectorXf& action) {
   velocity_.Add(forward_velocity);
-  soft_limit_.Add(soft_limit);
-  outside_.Add(static_cast<double>((action.array().abs() > static_cast<float>(soft_limit)).count()) /
-               static_cast<double>(action.size()));
+  // A method without a soft limit passes NaN: both columns then stay empty.
+  if (!std::isnan(soft_limit)) {
+    soft_limit_.Add(soft_limit);
+    outside_.Add(static_cast<double>((action.array().abs() > static_cast<float>(soft_limit)).count()) /
+                 static_cast<double>(action.size()));
+  }
   for (int i = 0; i < kNumRewardTerms; ++i) terms_[i].Add(terms.values[i]);
 }
 
@@ -96,6 +100,7 @@ std::vector<double> IntervalMetrics::TakeRow(const RunCounters& counters, double
                              static_cast<double>(counters.updates),
                              static_cast<double>(counters.shrinks),
                              static_cast<double>(counters.resets),
+                             static_cast<double>(counters.sim_warnings),
                              static_cast<double>(counters.shrinks - shrinks_at_start_),
                              episode_return_.value(),
                              episode_length_.value(),

@@ -20,6 +20,7 @@ struct RunCounters {
   int64_t updates = 0;   // agent updates (each utd critic steps)
   int64_t shrinks = 0;
   int64_t resets = 0;
+  int64_t sim_warnings = 0;  // MuJoCo instabilities (each ends its episode)
   double wall_seconds = 0;  // training time, summed over sessions of a resumed run
 };
 

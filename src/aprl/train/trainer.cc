@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "aprl/agent/agent_state.h"
 #include "aprl/core/atomic_file.h"
 #include "aprl/core/error.h"
+#include "aprl/train/run_action_limits.h"
 #include "aprl/train/run_folder.h"
 
 namespace aprl {
@@ -29,8 +31,6 @@ SimSettings ResolvedSim(const Config& c) {
 }
 
 // Joint-space distances that a = −1 / +1 reach from the nominal pose, per joint.
-Eigen::VectorXf Span(const JointVector& bound) { return (bound - NominalPose()).cwiseAbs().cast<float>(); }
-
 void CheckFinite(const UpdateInfo& info, int64_t step) {
   const std::pair<const char*, float> values[] = {{"critic loss", info.critic_loss},
                                                   {"actor loss", info.actor_loss},
@@ -86,8 +86,7 @@ Trainer::Trainer(const Config& config, const std::filesystem::path& run_dir,
       buffer_(config.agent.replay_capacity, kObservationDim, kActionDim,
               static_cast<uint64_t>(config.run.seed)),
       soft_limit_(config.limits),
-      action_limits_(config.limits, Span(task_.action_pipeline().rescale().lower()),
-                     Span(task_.action_pipeline().rescale().upper())),
+      action_limits_(RunActionLimits(config.limits, task_.action_pipeline().rescale())),
       surprise_(config.limits, kObservationDim),
       warmup_rng_(static_cast<uint64_t>(config.run.seed), "warmup"),
       checkpoints_(run_dir, config.train.keep_checkpoints),
@@ -122,8 +121,16 @@ void Trainer::Step() {
                            std::to_string(counters_.step) +
                            "; nothing was sent to the robot, the last good checkpoint is kept");
   }
-  const StepResult result = task_.Step(action);
+  const StepResult result = task_.Step(action_limits_.Executed(action));
   const bool fell = result.terminated;
+  // MuJoCo resets its own state when a step goes unstable: the transition is not physics, so the episode
+  // is cut there (not counted as a fall) and the warning reported.
+  const std::string warnings = robot_.TakeWarnings();
+  const bool unstable = !warnings.empty();
+  if (unstable) {
+    ++counters_.sim_warnings;
+    log_("step " + std::to_string(counters_.step + 1) + ": MuJoCo warning (" + warnings + "); episode ended");
+  }
   buffer_.Insert(observation_.data(), action.data(), static_cast<float>(result.reward), fell ? 0.0f : 1.0f,
                  result.observation.data());
 
@@ -138,6 +145,8 @@ void Trainer::Step() {
     error = fell ? surprise_.RecentError(agent_.dynamics(), buffer_) : 0.0;
     surprise_counts = true;
   }
+  // Methods that never act through A (box, none) keep its schedule only for the network resets.
+  if (!UsesSoftLimit()) surprise_counts = false;
   const SoftLimitEvent event = soft_limit_.Observe(surprise_counts ? error : 0.0, fell, config_.agent.utd);
   if (learning) Update(event.soft_limit);
   if (event.reset_networks) {
@@ -149,11 +158,12 @@ void Trainer::Step() {
   counters_.shrinks = soft_limit_.shrinks();
   counters_.resets = soft_limit_.resets();
 
-  interval_.AddStep(result.diagnostics.forward_velocity, result.reward_terms, soft_limit, action);
+  interval_.AddStep(result.diagnostics.forward_velocity, result.reward_terms,
+                    UsesSoftLimit() ? soft_limit : std::numeric_limits<double>::quiet_NaN(), action);
   episode_return_ += result.reward;
   ++episode_length_;
   ++counters_.step;
-  if (fell || result.truncated) {
+  if (fell || result.truncated || unstable) {
     interval_.AddEpisode(episode_return_, episode_length_);
     ++counters_.episodes;
     if (fell) ++counters_.falls;
@@ -223,12 +233,14 @@ void Trainer::ShowProgress(bool force) {
   const double rate =
       elapsed > 0 ? static_cast<double>(counters_.step - steps_at_session_start_) / elapsed : 0;
   const double eta = rate > 0 ? static_cast<double>(config_.train.steps - counters_.step) / rate : 0;
+  char limit[16] = "-";
+  if (UsesSoftLimit()) std::snprintf(limit, sizeof(limit), "%.3f", soft_limit_.value());
   char text[256];
   std::snprintf(text, sizeof(text),
-                "step %lld/%d | %.1f steps/s | ETA %s | return %.1f | v %.2f m/s | A %.3f | falls %lld",
+                "step %lld/%d | %.1f steps/s | ETA %s | return %.1f | v %.2f m/s | A %s | falls %lld",
                 static_cast<long long>(counters_.step), config_.train.steps, rate,
-                FormatDuration(eta).c_str(), interval_.episode_return(), interval_.forward_velocity(),
-                soft_limit_.value(), static_cast<long long>(counters_.falls));
+                FormatDuration(eta).c_str(), interval_.episode_return(), interval_.forward_velocity(), limit,
+                static_cast<long long>(counters_.falls));
   progress_.Show(text);
 }
 
@@ -239,6 +251,7 @@ nlohmann::json Trainer::StateJson() const {
   s["episodes"] = counters_.episodes;
   s["falls"] = counters_.falls;
   s["updates"] = counters_.updates;
+  s["sim_warnings"] = counters_.sim_warnings;
   s["wall_seconds"] = counters_.wall_seconds;
   s["episode_return"] = episode_return_;
   s["episode_length"] = episode_length_;
@@ -259,6 +272,7 @@ void Trainer::RestoreStateJson(const nlohmann::json& s, const std::string& origi
     counters_.episodes = s.at("episodes").get<int64_t>();
     counters_.falls = s.at("falls").get<int64_t>();
     counters_.updates = s.at("updates").get<int64_t>();
+    counters_.sim_warnings = s.value("sim_warnings", int64_t{0});  // absent in checkpoints before it existed
     counters_.wall_seconds = s.at("wall_seconds").get<double>();
     episode_return_ = s.at("episode_return").get<double>();
     episode_length_ = s.at("episode_length").get<int>();
@@ -319,9 +333,10 @@ void Trainer::Finish() {
   summary["episodes"] = counters_.episodes;
   summary["falls"] = counters_.falls;
   summary["updates"] = counters_.updates;
+  summary["sim_warnings"] = counters_.sim_warnings;
   summary["shrinks"] = counters_.shrinks;
   summary["resets"] = counters_.resets;
-  summary["final_soft_limit"] = soft_limit_.value();
+  if (UsesSoftLimit()) summary["final_soft_limit"] = soft_limit_.value();
   summary["wall_seconds"] = counters_.wall_seconds;
   summary["env_steps_per_s"] = counters_.wall_seconds > 0 ? counters_.step / counters_.wall_seconds : 0;
   const std::string text = summary.dump(2) + "\n";

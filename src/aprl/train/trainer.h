@@ -69,6 +69,8 @@ class Trainer {
   nlohmann::json StateJson() const;
   void RestoreStateJson(const nlohmann::json& state, const std::string& origin);
   void Finish();
+  // Whether the method acts through the soft limit A (soft penalty or hard clip), not a box or nothing.
+  bool UsesSoftLimit() const { return config_.limits.mode == "soft" || config_.limits.mode == "hard"; }
   void ShowProgress(bool force);
 
   Config config_;
