@@ -94,7 +94,7 @@ void AddAgentKeys(ConfigSchema& s, AgentSettings& c) {
 
 void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
   s.AddString("limits.mode", &c.mode, {"soft", "hard", "box", "none"},
-              "soft (actor penalty at A), hard (clip at ±A), box (clip to nominal ± restricted_range), none");
+              "soft (actor penalty at A), hard (clip at ±A), box (policy range spans nominal ± restricted_range), none");
   s.AddDouble("limits.start", &c.start, 0.0, 1.0, "A_start, the soft limit when growth begins, in (0, 1]");
   s.AddDouble("limits.end", &c.end, 0.0, 1.0, "A_end, the soft limit when growth is complete, in (0, 1]");
   s.AddInt("limits.growth_steps", &c.growth_steps, 1, std::numeric_limits<int>::max(),
