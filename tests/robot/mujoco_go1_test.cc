@@ -406,6 +406,20 @@ TEST_F(MujocoGo1Test, LatencyReturnsReadingsThatOld) {
   EXPECT_NEAR(early.Act(NominalPose()).time, 0.1 - 0.08, 1e-9);
 }
 
+TEST(MujocoGo1WarningTest, TakeWarningsReportsAnInstabilityOnce) {
+  MujocoGo1 robot(FlatSim(), RobotSettings{}, 0);
+  robot.Reset(NominalPose());
+  robot.Act(NominalPose());
+  EXPECT_EQ(robot.TakeWarnings(), "");
+  // A velocity beyond MuJoCo's bound makes it reset its state mid-step and raise a warning.
+  robot.data()->qvel[2] = 1e11;
+  robot.Act(NominalPose());
+  EXPECT_NE(robot.TakeWarnings(), "");
+  EXPECT_EQ(robot.TakeWarnings(), "");  // reported once
+  robot.Act(NominalPose());
+  EXPECT_EQ(robot.TakeWarnings(), "");
+}
+
 TEST(MujocoGo1SceneTest, MissingSceneThrowsInputErrorNamingThePath) {
   SimSettings sim;
   sim.scene = "/nonexistent/folder/scene.xml";

@@ -5,6 +5,7 @@
 namespace aprl {
 namespace {
 
+// Joint-space distance from the nominal pose to a bound of the rescale, per joint.
 Eigen::VectorXf Span(const JointVector& bound) { return (bound - NominalPose()).cwiseAbs().cast<float>(); }
 
 }  // namespace

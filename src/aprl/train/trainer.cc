@@ -30,7 +30,6 @@ SimSettings ResolvedSim(const Config& c) {
   return sim;
 }
 
-// Joint-space distances that a = −1 / +1 reach from the nominal pose, per joint.
 void CheckFinite(const UpdateInfo& info, int64_t step) {
   const std::pair<const char*, float> values[] = {{"critic loss", info.critic_loss},
                                                   {"actor loss", info.actor_loss},
