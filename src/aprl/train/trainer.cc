@@ -243,15 +243,19 @@ void Trainer::ShowProgress(bool force) {
   progress_.Show(text);
 }
 
+void Trainer::AddCounters(nlohmann::json& j) const {
+  j["episodes"] = counters_.episodes;
+  j["falls"] = counters_.falls;
+  j["updates"] = counters_.updates;
+  j["sim_warnings"] = counters_.sim_warnings;
+  j["wall_seconds"] = counters_.wall_seconds;
+}
+
 nlohmann::json Trainer::StateJson() const {
   nlohmann::json s;
   s["format"] = kStateFormat;
   s["step"] = counters_.step;
-  s["episodes"] = counters_.episodes;
-  s["falls"] = counters_.falls;
-  s["updates"] = counters_.updates;
-  s["sim_warnings"] = counters_.sim_warnings;
-  s["wall_seconds"] = counters_.wall_seconds;
+  AddCounters(s);
   s["episode_return"] = episode_return_;
   s["episode_length"] = episode_length_;
   s["observation"] = std::vector<float>(observation_.data(), observation_.data() + observation_.size());
@@ -329,14 +333,10 @@ void Trainer::Finish() {
   }
   nlohmann::json summary;
   summary["steps"] = counters_.step;
-  summary["episodes"] = counters_.episodes;
-  summary["falls"] = counters_.falls;
-  summary["updates"] = counters_.updates;
-  summary["sim_warnings"] = counters_.sim_warnings;
+  AddCounters(summary);
   summary["shrinks"] = counters_.shrinks;
   summary["resets"] = counters_.resets;
   if (UsesSoftLimit()) summary["final_soft_limit"] = soft_limit_.value();
-  summary["wall_seconds"] = counters_.wall_seconds;
   summary["env_steps_per_s"] = counters_.wall_seconds > 0 ? counters_.step / counters_.wall_seconds : 0;
   const std::string text = summary.dump(2) + "\n";
   WriteFileAtomically(run_dir_ / kSummaryFile, std::as_bytes(std::span(text.data(), text.size())));

@@ -66,6 +66,8 @@ class Trainer {
   void EndInterval();
   void SaveCheckpoint();
   void LoadCheckpoint(const std::filesystem::path& checkpoint);
+  // The counters that both the checkpoint state and summary.json carry, under the same names.
+  void AddCounters(nlohmann::json& j) const;
   nlohmann::json StateJson() const;
   void RestoreStateJson(const nlohmann::json& state, const std::string& origin);
   void Finish();
