@@ -1,6 +1,9 @@
 #include "aprl/train/trainer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gmock/gmock.h>
@@ -15,8 +18,7 @@ namespace {
 using ::testing::HasSubstr;
 
 // A run small enough for CI: small layers, utd 2, the released code's 5 ms physics step.
-Config SmallRun(int steps) {
-  Config c = LoadConfig({}, {});
+Config SmallRun(int steps, Config c = LoadConfig({}, {})) {
   c.train.steps = steps;
   c.train.start_training = 100;
   c.train.log_every = 50;
@@ -57,6 +59,13 @@ std::vector<std::string> MetricsWithoutTiming(const std::filesystem::path& run) 
 
 void Log(const std::string&) {}
 
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+  return fields;
+}
+
 TEST(TrainerTest, ShortRunWritesMetricsCheckpointsAndFinalNetworks) {
   const auto dir = FreshDir("short_run");
   const Config config = SmallRun(200);
@@ -70,6 +79,40 @@ TEST(TrainerTest, ShortRunWritesMetricsCheckpointsAndFinalNetworks) {
   }
   EXPECT_THAT(ReadFile(dir / kSummaryFile), HasSubstr("\"steps\": 200"));
   EXPECT_EQ(CheckpointStore(dir).List().size(), 2u);  // steps 100 and 200, the newest two
+}
+
+// One column of metrics.csv, by name, as text.
+std::vector<std::string> MetricsColumn(const std::filesystem::path& run, const std::string& name) {
+  std::ifstream in(run / kMetricsFile);
+  std::string line;
+  std::getline(in, line);
+  const auto header = Split(line);
+  const auto index = std::find(header.begin(), header.end(), name) - header.begin();
+  std::vector<std::string> values;
+  while (std::getline(in, line)) values.push_back(Split(line).at(index));
+  return values;
+}
+
+TEST(TrainerTest, EveryMethodPresetTrains) {
+  // preset → whether it acts through the soft limit A (its columns then hold values, otherwise they stay empty)
+  const std::map<std::string, bool> presets = {
+      {"aprl", true},    {"reference", true},   {"restricted", false},  {"no_reg", false},
+      {"hard_constraint", true}, {"non_adaptive", true}, {"reward_reg", false}, {"safety_critic", false}};
+  for (const auto& [name, uses_limit] : presets) {
+    const auto dir = FreshDir("preset_" + name);
+    const Config config =
+        SmallRun(150, LoadConfig(DefaultConfigPath().parent_path() / (name + ".toml"), {}));
+    CreateRunFolder(dir, config, false);
+    Trainer trainer(config, dir, Log, false);
+    std::atomic<bool> stop{false};
+    ASSERT_TRUE(trainer.Run(stop)) << name;
+    const auto velocity = MetricsColumn(dir, "forward_velocity");
+    ASSERT_EQ(velocity.size(), 3u) << name;
+    for (const auto& v : velocity) EXPECT_TRUE(std::isfinite(std::stod(v))) << name << " " << v;
+    for (const auto& a : MetricsColumn(dir, "soft_limit")) {
+      EXPECT_EQ(std::isfinite(std::stod(a)), uses_limit) << name << " " << a;
+    }
+  }
 }
 
 TEST(TrainerTest, StoppedAndResumedRunEqualsUninterruptedRun) {
