@@ -94,10 +94,11 @@ std::vector<std::string> MetricsColumn(const std::filesystem::path& run, const s
 }
 
 TEST(TrainerTest, EveryMethodPresetTrains) {
-  // preset → whether it acts through the soft limit A (its columns then hold values, otherwise they stay empty)
+  // preset → whether it acts through the soft limit A (then its columns hold values, else they stay empty)
   const std::map<std::string, bool> presets = {
-      {"aprl", true},    {"reference", true},   {"restricted", false},  {"no_reg", false},
-      {"hard_constraint", true}, {"non_adaptive", true}, {"reward_reg", false}, {"safety_critic", false}};
+      {"aprl", true},        {"reference", true},       {"restricted", false},
+      {"no_reg", false},     {"hard_constraint", true}, {"non_adaptive", true},
+      {"reward_reg", false}, {"safety_critic", false}};
   for (const auto& [name, uses_limit] : presets) {
     const auto dir = FreshDir("preset_" + name);
     const Config config =

@@ -49,8 +49,9 @@ nlohmann::json ToJson(const PolicyEvalResult& r) {
 
 std::string Summary(const PolicyEvalResult& r) {
   char text[160];
-  std::snprintf(text, sizeof(text), "%.0f s deterministic: mean forward velocity %.3f m/s, %.2f m covered, %lld falls",
-                r.seconds, r.mean_forward_velocity_mps, r.distance_m, static_cast<long long>(r.falls));
+  std::snprintf(text, sizeof(text),
+                "%.0f s deterministic: mean forward velocity %.3f m/s, %.2f m covered, %lld falls", r.seconds,
+                r.mean_forward_velocity_mps, r.distance_m, static_cast<long long>(r.falls));
   return text;
 }
 
