@@ -1,7 +1,11 @@
 #include "aprl/eval/policy_eval.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "aprl/robot/mujoco_go1.h"
 #include "aprl/task/observation.h"
 
 namespace aprl {
@@ -14,36 +18,113 @@ Config SmallConfig(const std::string& mode) {
   c.agent.critic_hidden = {16, 16};
   c.agent.dynamics_hidden = {16, 16};
   c.limits.mode = mode;
+  c.eval.episodes = 2;
+  c.eval.seconds = 1.0;
+  c.eval.max_seconds = 2.0;
   return c;
 }
 
-PolicyEvalResult Evaluate(const Config& config, double seconds, uint64_t agent_seed = 3) {
-  DroqAgent agent(kObservationDim, kActionDim, config.agent, agent_seed);
-  return EvaluatePolicy(config, agent, seconds);
+// An empty restricted box pins every joint target at the nominal pose: the robot stands still.
+Config StandingConfig() {
+  Config c = SmallConfig("box");
+  c.limits.restricted_range = {0.0, 0.0, 0.0};
+  return c;
 }
 
-TEST(PolicyEvalTest, CountsStepsAndRepeatsExactly) {
+PolicyEval Evaluate(const Config& config, uint64_t agent_seed = 3) {
+  DroqAgent agent(kObservationDim, kActionDim, config.agent, agent_seed);
+  return EvaluatePolicy(config, agent, "test");
+}
+
+TEST(PolicyEvalTest, RunsTheEpisodesAndRepeatsExactly) {
   const Config c = SmallConfig("none");
-  const PolicyEvalResult a = Evaluate(c, 1.0);
-  EXPECT_EQ(a.steps, 20);  // 1 s at the 0.05 s control period
-  EXPECT_DOUBLE_EQ(a.seconds, 1.0);
-  const PolicyEvalResult b = Evaluate(c, 1.0);
-  EXPECT_EQ(a.mean_forward_velocity_mps, b.mean_forward_velocity_mps);
-  EXPECT_EQ(a.distance_m, b.distance_m);
-  EXPECT_EQ(a.falls, b.falls);
+  const PolicyEval a = Evaluate(c), b = Evaluate(c);
+  ASSERT_EQ(a.episodes.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(a.episodes[k].forward_velocity_mps, b.episodes[k].forward_velocity_mps);
+    EXPECT_EQ(a.episodes[k].progress_m, b.episodes[k].progress_m);
+    EXPECT_EQ(a.episodes[k].falls, b.episodes[k].falls);
+  }
+  // the episodes differ only in their pushes and noise (eval.seed + k)
+  EXPECT_NE(a.episodes[0].progress_m, a.episodes[1].progress_m);
+}
+
+TEST(PolicyEvalTest, AnUnfinishedPathRunsToTheCapAndCountsTheCap) {
+  const PolicyEval e = Evaluate(StandingConfig());
+  for (const EpisodeEval& ep : e.episodes) {
+    EXPECT_FALSE(ep.finished);
+    EXPECT_DOUBLE_EQ(ep.finish_time_s, 2.0);
+    EXPECT_DOUBLE_EQ(ep.seconds, 2.0);
+    EXPECT_EQ(ep.falls, 0);
+    EXPECT_LT(std::abs(ep.progress_m), 0.15);  // it settles onto its feet (7.5 cm forward) and stays
+  }
+  EXPECT_DOUBLE_EQ(e.finish_time().mean, 2.0);
+  EXPECT_DOUBLE_EQ(e.finish_time().std, 0.0);
+}
+
+TEST(PolicyEvalTest, ThePathIsCoveredWhenPushedAlongItAndTheEpisodeEndsThere) {
+  // A push of the full body weight from control step 22 to 42 shoves the standing robot along it. Pick
+  // the first evaluation seed whose push points forward (+x) and cover a 0.3 m path with it.
+  Config c = StandingConfig();
+  c.sim.push_force_fraction = 1.0;
+  for (;; ++c.eval.seed) {
+    ASSERT_LT(c.eval.seed, 1100) << "no forward push among 100 seeds";
+    MujocoGo1 probe(c.sim, c.robot, static_cast<uint64_t>(c.eval.seed));
+    probe.Reset(NominalPose());
+    for (int i = 0; i < 22; ++i) probe.Act(NominalPose());
+    if (probe.push_force().x() > 0.9 * probe.push_force().norm()) break;
+  }
+  c.eval.episodes = 1;
+  c.eval.path_length = 0.3;
+  c.eval.seconds = 0.5;
+  c.eval.max_seconds = 10.0;
+  const EpisodeEval e = Evaluate(c).episodes[0];
+  ASSERT_TRUE(e.finished);
+  EXPECT_GT(e.finish_time_s, 22 * 0.05);  // not before the push began
+  EXPECT_LT(e.finish_time_s, 10.0);
+  EXPECT_DOUBLE_EQ(e.seconds, e.finish_time_s);  // past the velocity window, it ends at the finish
+}
+
+TEST(PolicyEvalTest, VelocityOnlyScenariosStopAtTheWindowAndReportNoFinishTime) {
+  Config c = StandingConfig();
+  c.eval.report_finish_time = false;
+  const PolicyEval e = Evaluate(c);
+  EXPECT_DOUBLE_EQ(e.episodes[0].seconds, 1.0);
+  const nlohmann::json j = ToJson(e);
+  EXPECT_TRUE(j["finish_time_s"].is_null());
+  EXPECT_TRUE(j["episodes"][0]["finish_time_s"].is_null());
+  EXPECT_EQ(j["episodes"].size(), 2u);
+  EXPECT_THAT(Table(e), ::testing::Not(::testing::HasSubstr("finish time")));
+}
+
+TEST(PolicyEvalTest, DriftingOffThePathPutsTheRobotBackAndTheClockKeepsRunning) {
+  Config c = SmallConfig("none");
+  c.eval.max_lateral_drift = 0.01;
+  c.eval.episodes = 1;
+  c.eval.seconds = 2.0;
+  const PolicyEval e = Evaluate(c);
+  EXPECT_GT(e.episodes[0].drifts + e.episodes[0].falls, 0);
+  EXPECT_DOUBLE_EQ(e.episodes[0].seconds, 2.0);
 }
 
 TEST(PolicyEvalTest, ExecutesThePolicyInsideTheMethodsActionSpace) {
-  // An empty restricted box pins every joint target at the nominal pose whatever the policy says: two
-  // different untrained policies then give the same run, while over the full range they do not.
-  Config pinned = SmallConfig("box");
-  pinned.limits.restricted_range = {0.0, 0.0, 0.0};
-  const PolicyEvalResult pinned_a = Evaluate(pinned, 2.0, 3), pinned_b = Evaluate(pinned, 2.0, 4);
-  EXPECT_EQ(pinned_a.falls, 0);
-  EXPECT_EQ(pinned_a.distance_m, pinned_b.distance_m);
-  EXPECT_EQ(pinned_a.mean_forward_velocity_mps, pinned_b.mean_forward_velocity_mps);
+  // Two different untrained policies give the same run in an empty box, and different runs without one.
+  const Config pinned = StandingConfig();
+  EXPECT_EQ(Evaluate(pinned, 3).episodes[0].progress_m, Evaluate(pinned, 4).episodes[0].progress_m);
   const Config free = SmallConfig("none");
-  EXPECT_NE(Evaluate(free, 2.0, 3).distance_m, Evaluate(free, 2.0, 4).distance_m);
+  EXPECT_NE(Evaluate(free, 3).episodes[0].progress_m, Evaluate(free, 4).episodes[0].progress_m);
+}
+
+TEST(PolicyEvalTest, MeanAndSampleStandardDeviation) {
+  PolicyEval e;
+  for (const double v : {1.0, 2.0, 3.0}) e.episodes.push_back({.forward_velocity_mps = v, .falls = 1});
+  EXPECT_DOUBLE_EQ(e.forward_velocity().mean, 2.0);
+  EXPECT_DOUBLE_EQ(e.forward_velocity().std, 1.0);
+  EXPECT_DOUBLE_EQ(e.falls().mean, 1.0);
+  EXPECT_DOUBLE_EQ(e.falls().std, 0.0);
+  const nlohmann::json j = ToJson(e);
+  EXPECT_DOUBLE_EQ(j["forward_velocity_mps"]["mean"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(j["forward_velocity_mps"]["std"].get<double>(), 1.0);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@ void AddBenchCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
 void AddResumeCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
+void AddFinetuneCommand(CLI::App& app);
 void AddEnvCheckCommand(CLI::App& app);
 
 }  // namespace aprl

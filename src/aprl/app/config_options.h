@@ -13,12 +13,14 @@ namespace aprl {
 struct ConfigOptions {
   std::string path;                    // empty: configs/aprl.toml of the source tree
   std::vector<std::string> overrides;  // "section.key=value", applied in order after the file
+  std::string scenario;                // empty: the preset's own scene; else configs/scenarios/<name>.toml
 };
 
-// Adds --config FILE and the repeatable --set section.key=value to `command`.
+// Adds --config FILE, --scenario NAME and the repeatable --set section.key=value to `command`.
 void AddConfigOptions(CLI::App* command, ConfigOptions* options);
 
-// The config the options describe; throws InputError on any bad key or value.
+// The config the options describe (preset, then scenario, then overrides); throws InputError on any bad
+// key or value or an unknown scenario.
 Config LoadConfig(const ConfigOptions& options);
 
 }  // namespace aprl

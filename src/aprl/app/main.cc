@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   aprl::AddTrainCommand(app);
   aprl::AddResumeCommand(app);
   aprl::AddEvalCommand(app);
+  aprl::AddFinetuneCommand(app);
   aprl::AddShowConfigCommand(app);
   aprl::AddBenchCommand(app);
   aprl::AddEnvCheckCommand(app);

@@ -20,7 +20,11 @@ void Log(const std::string& line) { std::cerr << line << "\n"; }
 void TrainToEnd(const Config& config, const std::filesystem::path& run_dir, Trainer& trainer) {
   if (!trainer.Run(InstallStopSignals())) std::exit(130);
   if (config.train.eval_seconds > 0) {
-    const PolicyEvalResult eval = EvaluatePolicy(config, trainer.agent(), config.train.eval_seconds);
+    // the protocol in the run's own scene, with the velocity window of train.eval_seconds
+    Config eval_config = config;
+    eval_config.eval.seconds = config.train.eval_seconds;
+    eval_config.eval.max_seconds = std::max(config.eval.max_seconds, config.train.eval_seconds);
+    const PolicyEval eval = EvaluatePolicy(eval_config, trainer.agent(), "training scene");
     AddToSummary(run_dir, "eval", ToJson(eval));
     Log("evaluation: " + Summary(eval));
   }
@@ -56,7 +60,8 @@ void AddTrainCommand(CLI::App& app) {
     if (o->seed >= 0) options.overrides.push_back("run.seed=" + std::to_string(o->seed));
     const Config config = LoadConfig(options);
     const std::filesystem::path run_dir =
-        o->out.empty() ? DefaultRunFolder(options.path, config.run.seed) : std::filesystem::path(o->out);
+        o->out.empty() ? DefaultRunFolder(options.path, config.run.seed, options.scenario)
+                       : std::filesystem::path(o->out);
     // Everything that can fail on bad input happens before the folder is touched.
     Trainer trainer(config, run_dir, Log, isatty(STDERR_FILENO) != 0);
     CreateRunFolder(run_dir, config, o->force);

@@ -1,10 +1,13 @@
-// A first evaluation of a trained policy on the simulated Go1: the deterministic action tanh(μ) from a fixed
-// start for a fixed time, the mean forward velocity and the falls (after a fall the robot is reset and the
-// clock keeps running). Part 4's scenario protocol builds on it.
+// The evaluation protocol of DESIGN.md §5 on the simulated Go1: the deterministic action tanh(μ), inside
+// the method's action space, from a fixed start, for eval.episodes episodes. Per episode: the mean forward
+// velocity over eval.seconds, the time to cover eval.path_length along +x (capped at eval.max_seconds),
+// and the falls. After a fall, or a drift more than eval.max_lateral_drift off the path, the robot is put
+// back on the path at its progress point and the clock keeps running (the paper's manual reset).
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -13,19 +16,42 @@
 
 namespace aprl {
 
-struct PolicyEvalResult {
-  double seconds = 0;                    // simulated time
-  int64_t steps = 0;                     // control steps
-  double mean_forward_velocity_mps = 0;  // true body-frame forward velocity, mean over all steps
-  double distance_m = 0;                 // forward distance covered (world x), summed over episodes
+struct EpisodeEval {
+  double forward_velocity_mps = 0;  // true body-frame forward velocity, mean over the velocity window
+  bool finished = false;            // covered the path before eval.max_seconds
+  double finish_time_s = 0;         // time to cover the path; eval.max_seconds when not finished
+  double progress_m = 0;            // along the path at the end of the velocity window
   int64_t falls = 0;
+  int64_t drifts = 0;               // put back on the path after drifting off it
+  int64_t sim_warnings = 0;         // MuJoCo instabilities (put back, not counted as falls)
+  double seconds = 0;               // simulated length of the episode
 };
 
-// Runs the policy of `agent` in the robot and task of `config` (its own generators, from run.seed + 1 so
-// evaluation never shares a stream with training).
-PolicyEvalResult EvaluatePolicy(const Config& config, DroqAgent& agent, double seconds);
+struct MeanStd {
+  double mean = 0;
+  double std = 0;  // sample standard deviation (n − 1); 0 for one episode
+};
 
-nlohmann::json ToJson(const PolicyEvalResult& result);
-std::string Summary(const PolicyEvalResult& result);
+struct PolicyEval {
+  std::string scenario;  // a name for the table and file ("flat", ...), as the caller gave it
+  EvalSettings settings;
+  std::vector<EpisodeEval> episodes;
+
+  MeanStd forward_velocity() const;
+  MeanStd finish_time() const;
+  MeanStd falls() const;
+};
+
+// Runs the protocol with the robot, task and action space of `config` and the settings config.eval.
+// Episode k draws pushes and observation noise from eval.seed + k, so every policy meets the same ones.
+PolicyEval EvaluatePolicy(const Config& config, DroqAgent& agent, const std::string& scenario);
+
+// One object: scenario, settings, per-episode values and the mean/std of forward_velocity_mps,
+// finish_time_s (null where the scenario reports velocity only) and falls.
+nlohmann::json ToJson(const PolicyEval& eval);
+// A table with one row per episode and a mean ± std row.
+std::string Table(const PolicyEval& eval);
+// One line: velocity, finish time and falls as mean ± std.
+std::string Summary(const PolicyEval& eval);
 
 }  // namespace aprl

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "aprl/core/error.h"
+#include "aprl/robot/terrain.h"
 
 namespace aprl {
 namespace {
@@ -19,6 +20,7 @@ constexpr double kPushGravity = 9.81;
 constexpr double kResetSearchStart = 0.005;
 constexpr double kResetSearchStep = 0.01;
 constexpr int kResetSearchMaxSteps = 1000;
+constexpr double kGroundRayHeight = 100.0;  // m, where the ray that finds the ground starts
 
 constexpr double kStateVersion = 1;
 // Doubles per RobotState in SaveState: 3 joint vectors, quaternion, 3 vectors, foot forces, time.
@@ -117,6 +119,11 @@ MujocoGo1::MujocoGo1(const SimSettings& sim, const RobotSettings& robot, uint64_
   for (int j = 0; j < kNumJoints; ++j) {
     torque_limit_[j] = robot_.actuator_torque_limit[j % 3] * robot_.power_protect_factor;
   }
+  if (!(sim_.terrain_friction_min > 0 && sim_.terrain_friction_min <= sim_.terrain_friction_max)) {
+    throw InputError("sim.terrain_friction_min must be above 0 and at most sim.terrain_friction_max");
+  }
+  GenerateTerrain(model_.get(), {static_cast<uint64_t>(sim_.terrain_seed), sim_.terrain_friction_min,
+                                 sim_.terrain_friction_max});
   data_.reset(mj_makeData(model_.get()));
   qpos_before_kinematics_.resize(model_->nq);
   LookUpElements();
@@ -145,6 +152,11 @@ void MujocoGo1::LookUpElements() {
     if (actuator < 0 || m->actuator_trntype[actuator] != mjTRN_JOINT ||
         m->actuator_trnid[2 * actuator] != joint) {
       fail("actuator '" + name + "' driving joint '" + name + "'");
+    }
+    for (int e = 0; e < m->neq; ++e) {
+      if (m->eq_type[e] == mjEQ_JOINT && m->eq_active[e] && m->eq_obj1id[e] == joint && m->eq_obj2id[e] < 0) {
+        frozen_[j] = true;
+      }
     }
     qpos_adr_[j] = m->jnt_qposadr[joint];
     dof_adr_[j] = m->jnt_dofadr[joint];
@@ -177,15 +189,32 @@ std::string MujocoGo1::TakeWarnings() {
   return text;
 }
 
+double MujocoGo1::GroundHeight(double x, double y) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  mj_resetData(m, d);
+  mj_kinematics(m, d);
+  const mjtNum from[3] = {x, y, kGroundRayHeight}, down[3] = {0, 0, -1};
+  const mjtByte ground_groups[mjNGROUP] = {1, 1, 0, 0, 0, 0};  // the robot's geoms are in group 2
+  int geom = -1;
+  const mjtNum distance = mj_ray(m, d, from, down, ground_groups, 1, -1, &geom);
+  return distance >= 0 ? kGroundRayHeight - distance : 0.0;
+}
+
 RobotState MujocoGo1::Reset(const JointVector& pose) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
+  // The search starts from the ground under the start, so on uneven or sloped ground it still only climbs
+  // (on flat ground at z = 0 the heights are those of the reference's grid).
+  const double ground = GroundHeight(start_x_, start_y_);
   for (int i = 0;; ++i) {
     if (i == kResetSearchMaxSteps) {
       throw InputError("the MuJoCo scene '" + sim_.scene + "' has no contact-free height for the reset pose");
     }
     mj_resetData(m, d);
-    d->qpos[root_qpos_ + 2] = kResetSearchStart + kResetSearchStep * i;  // x, y = 0; quaternion identity
+    d->qpos[root_qpos_] = start_x_;
+    d->qpos[root_qpos_ + 1] = start_y_;
+    d->qpos[root_qpos_ + 2] = ground + kResetSearchStart + kResetSearchStep * i;  // quaternion identity
     for (int j = 0; j < kNumJoints; ++j) d->qpos[qpos_adr_[j]] = pose[j];
     std::copy(d->qpos, d->qpos + m->nq, qpos_before_kinematics_.begin());
     mj_forward(m, d);
@@ -247,7 +276,7 @@ void MujocoGo1::ApplyPdTorque(const JointVector& set_point) {
   mjData* d = data_.get();
   for (int j = 0; j < kNumJoints; ++j) {
     const double tau = robot_.kp * (set_point[j] - d->qpos[qpos_adr_[j]]) - robot_.kd * d->qvel[dof_adr_[j]];
-    d->ctrl[actuator_[j]] = std::clamp(tau, -torque_limit_[j], torque_limit_[j]);
+    d->ctrl[actuator_[j]] = frozen_[j] ? 0.0 : std::clamp(tau, -torque_limit_[j], torque_limit_[j]);
   }
 }
 

@@ -24,8 +24,15 @@ class MujocoGo1 : public Robot {
   // `seed` seeds the push directions.
   MujocoGo1(const SimSettings& sim, const RobotSettings& robot, uint64_t seed);
 
-  // At rest in `pose` at the lowest contact-free height above the ground (spec §1.7).
+  // At rest in `pose` at the lowest contact-free height above the ground (spec §1.7), at the start
+  // position, heading +x.
   RobotState Reset(const JointVector& pose) override;
+  // Where the next resets place the trunk (x, y in m; the origin unless set): the evaluation puts the robot
+  // back on its path here.
+  void set_start_position(double x, double y) {
+    start_x_ = x;
+    start_y_ = y;
+  }
   RobotState Act(const JointVector& target) override;
   double control_dt() const override { return robot_.control_dt; }
 
@@ -45,6 +52,8 @@ class MujocoGo1 : public Robot {
   // acceleration means MuJoCo reset its own state mid-step: the step's transition is not physical.
   std::string TakeWarnings();
   int latency_steps() const { return latency_steps_; }
+  // Whether joint j is pinned by the scene (a one-joint equality); its actuator then gets no torque.
+  bool frozen(int j) const { return frozen_[j]; }
 
   // Everything that determines the future of the simulation, as a flat vector for checkpoints (valid after
   // Reset or Act, not after outside edits of data()); RestoreState into a robot built with the same
@@ -62,6 +71,8 @@ class MujocoGo1 : public Robot {
   };
 
   void LookUpElements();
+  // Height of the ground (geom groups 0 and 1) under (x, y), from a vertical ray; 0 when nothing is hit.
+  double GroundHeight(double x, double y);
   void UpdatePush();
   void ApplyPdTorque(const JointVector& set_point);
   // Appends the current sensor reading to the latency buffer.
@@ -87,6 +98,7 @@ class MujocoGo1 : public Robot {
   std::array<int, mjNWARNING> warnings_seen_{};  // d->warning[i].number at the last TakeWarnings
   std::array<int, kNumJoints> dof_adr_{};
   std::array<int, kNumJoints> actuator_{};
+  std::array<bool, kNumJoints> frozen_{};
   int quat_adr_ = -1;
   int gyro_adr_ = -1;
   int accelerometer_adr_ = -1;
@@ -96,6 +108,7 @@ class MujocoGo1 : public Robot {
   // controller and push state
   JointVector prev_target_ = JointVector::Zero();
   JointVector set_point_ = JointVector::Zero();
+  double start_x_ = 0, start_y_ = 0;
   int push_counter_ = 0;
   Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
   Rng push_rng_;

@@ -40,6 +40,12 @@ void AddSimKeys(ConfigSchema& s, SimSettings& c) {
               "frictional-to-normal contact impedance ratio; reference 100 (3x slower Newton)");
   s.AddDouble("sim.solver_tolerance", &c.solver_tolerance, 0.0, 1.0,
               "MuJoCo Newton solver tolerance; reference 1e-8");
+  s.AddInt("sim.terrain_seed", &c.terrain_seed, 0, std::numeric_limits<int>::max(),
+           "grass scene: seed of the bumps and patch frictions");
+  s.AddDouble("sim.terrain_friction_min", &c.terrain_friction_min, 0.01, 10.0,
+              "grass scene: lowest patch friction");
+  s.AddDouble("sim.terrain_friction_max", &c.terrain_friction_max, 0.01, 10.0,
+              "grass scene: highest patch friction");
 }
 
 void AddTaskKeys(ConfigSchema& s, TaskSettings& c) {
@@ -175,6 +181,18 @@ void AddTrainKeys(ConfigSchema& s, TrainSettings& c) {
   s.AddDouble("train.eval_seconds", &c.eval_seconds, 0.0, 3600.0, "deterministic evaluation at the end, s");
 }
 
+void AddEvalKeys(ConfigSchema& s, EvalSettings& c) {
+  s.AddInt("eval.episodes", &c.episodes, 1, 1000, "evaluation episodes, each from the same start");
+  s.AddDouble("eval.seconds", &c.seconds, 0.05, 3600.0, "window of the mean forward velocity, s");
+  s.AddDouble("eval.path_length", &c.path_length, 0.01, 1000.0, "path to cover along +x, m");
+  s.AddDouble("eval.max_seconds", &c.max_seconds, 0.05, 36000.0, "cap of the finish time, s");
+  s.AddDouble("eval.max_lateral_drift", &c.max_lateral_drift, 0.01, 100.0,
+              "drift off the path that puts the robot back on it, m");
+  s.AddBool("eval.report_finish_time", &c.report_finish_time, "report the finish time (off: velocity only)");
+  s.AddInt("eval.seed", &c.seed, 0, std::numeric_limits<int>::max() - 1000,
+           "episode k's pushes and noise come from seed + k");
+}
+
 }  // namespace
 
 ConfigSchema BuildSchema(Config& config) {
@@ -188,26 +206,33 @@ ConfigSchema BuildSchema(Config& config) {
   AddLimitsKeys(schema, config.limits);
   AddSafetyKeys(schema, config.safety);
   AddTrainKeys(schema, config.train);
+  AddEvalKeys(schema, config.eval);
   return schema;
 }
 
-Config LoadConfig(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
-  Config config;
-  const ConfigSchema schema = BuildSchema(config);
-  if (!path.empty()) {
-    if (!std::filesystem::is_regular_file(path)) {
-      throw InputError("config file " + path.string() + " does not exist (pass --config with a TOML file, "
-                       "for example configs/aprl.toml)");
-    }
-    toml::table document;
-    try {
-      document = toml::parse_file(path.string());
-    } catch (const toml::parse_error& e) {
-      throw InputError("config file " + path.string() + " line " + std::to_string(e.source().begin.line) +
-                       ": " + std::string(e.description()));
-    }
-    schema.Apply(document, path.string());
+void ApplyConfigFile(const std::filesystem::path& path, Config& config) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError("config file " + path.string() + " does not exist (pass --config with a TOML file, "
+                     "for example configs/aprl.toml)");
   }
+  toml::table document;
+  try {
+    document = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError("config file " + path.string() + " line " + std::to_string(e.source().begin.line) +
+                     ": " + std::string(e.description()));
+  }
+  BuildSchema(config).Apply(document, path.string());
+}
+
+Config LoadConfig(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  return LoadConfigLayers(path.empty() ? std::vector<std::filesystem::path>{} : std::vector{path}, overrides);
+}
+
+Config LoadConfigLayers(const std::vector<std::filesystem::path>& files, const std::vector<std::string>& overrides) {
+  Config config;
+  for (const std::filesystem::path& path : files) ApplyConfigFile(path, config);
+  const ConfigSchema schema = BuildSchema(config);
   for (const std::string& item : overrides) {
     const size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0) {
@@ -246,6 +271,14 @@ void ValidateConfig(const Config& config) {
                      ": the safety critic trains on the agent's batch, one slice per update; lower it");
   }
   ValidateLimits(config);
+  if (config.eval.max_seconds < config.eval.seconds) {
+    throw InputError("eval.max_seconds = " + std::to_string(config.eval.max_seconds) + " is below eval.seconds = " +
+                     std::to_string(config.eval.seconds) +
+                     ": an episode lasts at least the velocity window; raise eval.max_seconds (default 60)");
+  }
+  if (config.sim.terrain_friction_min > config.sim.terrain_friction_max) {
+    throw InputError("sim.terrain_friction_min exceeds sim.terrain_friction_max; swap them");
+  }
 }
 
 std::string ConfigToToml(const Config& config) {

@@ -9,6 +9,7 @@
 
 #include "aprl/agent/agent_settings.h"
 #include "aprl/agent/safety_settings.h"
+#include "aprl/eval/eval_settings.h"
 #include "aprl/limits/limits_settings.h"
 #include "aprl/robot/robot.h"
 #include "aprl/robot/sim_settings.h"
@@ -32,6 +33,7 @@ struct Config {
   LimitsSettings limits;
   SafetySettings safety;
   TrainSettings train;
+  EvalSettings eval;
 };
 
 // The key table bound to `config`'s fields (the schema holds pointers into it).
@@ -40,6 +42,11 @@ ConfigSchema BuildSchema(Config& config);
 // Built-in defaults, then the file at `path` (if not empty), then each "section.key=value" override.
 // Throws InputError naming the file or override, the key and the allowed values.
 Config LoadConfig(const std::filesystem::path& path, const std::vector<std::string>& overrides);
+// The same with several files applied in order (a preset, then a scenario), then the overrides.
+Config LoadConfigLayers(const std::vector<std::filesystem::path>& files, const std::vector<std::string>& overrides);
+// Applies the keys of the TOML file at `path` to `config` (keys it lacks keep their values); InputError
+// naming the file on a missing file, bad syntax, unknown key or bad value. Does not validate relations.
+void ApplyConfigFile(const std::filesystem::path& path, Config& config);
 
 // Checks relations between keys (e.g. the control period is a multiple of the physics step).
 void ValidateConfig(const Config& config);

@@ -9,7 +9,8 @@
 namespace aprl {
 namespace {
 
-constexpr const char* kRunFiles[] = {kRunConfigFile, kMetricsFile, kSummaryFile, "checkpoints", kFinalFolder};
+constexpr const char* kRunFiles[] = {kRunConfigFile, kMetricsFile, kSummaryFile, "checkpoints", kFinalFolder,
+                                     kEvalFolder,    kVideoFolder};
 
 bool HoldsRun(const std::filesystem::path& dir) {
   for (const char* name : kRunFiles) {
@@ -20,9 +21,11 @@ bool HoldsRun(const std::filesystem::path& dir) {
 
 }  // namespace
 
-std::filesystem::path DefaultRunFolder(const std::filesystem::path& config_path, int seed) {
+std::filesystem::path DefaultRunFolder(const std::filesystem::path& config_path, int seed,
+                                       const std::string& scenario) {
   const std::string preset = config_path.empty() ? "aprl" : config_path.stem().string();
-  return std::filesystem::path("runs") / (preset + "_s" + std::to_string(seed));
+  const std::string name = scenario.empty() ? preset : preset + "_" + scenario;
+  return std::filesystem::path("runs") / (name + "_s" + std::to_string(seed));
 }
 
 void CreateRunFolder(const std::filesystem::path& dir, const Config& config, bool force) {
@@ -52,6 +55,14 @@ void AddToSummary(const std::filesystem::path& dir, const std::string& key, cons
   summary[key] = value;
   const std::string text = summary.dump(2) + "\n";
   WriteFileAtomically(dir / kSummaryFile, std::as_bytes(std::span(text.data(), text.size())));
+}
+
+void WriteEvalResult(const std::filesystem::path& dir, const std::string& name, const nlohmann::json& value) {
+  std::error_code error;
+  std::filesystem::create_directories(dir / kEvalFolder, error);
+  if (error) throw InputError("cannot create " + (dir / kEvalFolder).string() + ": " + error.message());
+  const std::string text = value.dump(2) + "\n";
+  WriteFileAtomically(dir / kEvalFolder / (name + ".json"), std::as_bytes(std::span(text.data(), text.size())));
 }
 
 Config LoadRunConfig(const std::filesystem::path& dir, const std::vector<std::string>& overrides) {

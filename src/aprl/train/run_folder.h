@@ -16,8 +16,13 @@ inline constexpr char kMetricsFile[] = "metrics.csv";
 inline constexpr char kSummaryFile[] = "summary.json";
 inline constexpr char kFinalFolder[] = "final";
 
-// The default run folder: runs/<preset>_s<seed>, the preset being the config file's stem ("aprl").
-std::filesystem::path DefaultRunFolder(const std::filesystem::path& config_path, int seed);
+inline constexpr char kEvalFolder[] = "eval";     // evaluation results, one file per scenario
+inline constexpr char kVideoFolder[] = "videos";  // clips of train.video_every
+
+// The default run folder: runs/<preset>_s<seed>, the preset being the config file's stem ("aprl"), or
+// runs/<preset>_<scenario>_s<seed> for a run trained in a scenario.
+std::filesystem::path DefaultRunFolder(const std::filesystem::path& config_path, int seed,
+                                       const std::string& scenario = "");
 // Makes `dir` a fresh run folder holding config.toml. A folder that already holds a run (config.toml,
 // metrics or checkpoints) is refused with InputError unless `force`, in which case its run files are removed.
 void CreateRunFolder(const std::filesystem::path& dir, const Config& config, bool force);
@@ -25,6 +30,8 @@ void CreateRunFolder(const std::filesystem::path& dir, const Config& config, boo
 void WriteRunConfig(const std::filesystem::path& dir, const Config& config);
 // Sets `key` of the run's summary.json (creating the file if needed), e.g. the final evaluation.
 void AddToSummary(const std::filesystem::path& dir, const std::string& key, const nlohmann::json& value);
+// Writes `value` to dir/eval/<name>.json (atomically), e.g. an evaluation in a scenario.
+void WriteEvalResult(const std::filesystem::path& dir, const std::string& name, const nlohmann::json& value);
 // The config a run was started with; InputError naming the folder when it is not a run.
 Config LoadRunConfig(const std::filesystem::path& dir, const std::vector<std::string>& overrides = {});
 

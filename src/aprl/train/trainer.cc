@@ -105,6 +105,14 @@ int64_t Trainer::ResumeFromCheckpoint() {
   return counters_.step;
 }
 
+int64_t Trainer::ContinueFrom(const std::filesystem::path& checkpoint) {
+  CheckpointStore::Verify(checkpoint);
+  LoadCheckpoint(checkpoint, /*environment=*/false);
+  MetricsWriter::TruncateAfter(run_dir_ / kMetricsFile, counters_.step);
+  SaveCheckpoint();
+  return counters_.step;
+}
+
 Eigen::VectorXf Trainer::ChooseAction(double soft_limit) {
   if (counters_.step < config_.train.start_training) {
     return action_limits_.RandomAction(soft_limit, config_.train.exploration_eps, warmup_rng_);
@@ -207,6 +215,7 @@ bool Trainer::Run(const std::atomic<bool>& stop, int64_t pause_at) {
       return false;
     }
     Step();
+    if (step_hook_) step_hook_(counters_.step);
     counters_.wall_seconds = wall_at_session_start_ + (Now() - session_start_);
     if (counters_.step % config_.train.log_every == 0) EndInterval();
     if (counters_.step % config_.train.checkpoint_every == 0 || counters_.step == total) SaveCheckpoint();
@@ -268,7 +277,7 @@ nlohmann::json Trainer::StateJson() const {
   return s;
 }
 
-void Trainer::RestoreStateJson(const nlohmann::json& s, const std::string& origin) {
+void Trainer::RestoreStateJson(const nlohmann::json& s, const std::string& origin, bool environment) {
   try {
     if (s.at("format").get<int>() != kStateFormat) throw InputError(origin + ": unknown state format");
     counters_.step = s.at("step").get<int64_t>();
@@ -277,12 +286,14 @@ void Trainer::RestoreStateJson(const nlohmann::json& s, const std::string& origi
     counters_.updates = s.at("updates").get<int64_t>();
     counters_.sim_warnings = s.value("sim_warnings", int64_t{0});  // absent in checkpoints before it existed
     counters_.wall_seconds = s.at("wall_seconds").get<double>();
-    episode_return_ = s.at("episode_return").get<double>();
-    episode_length_ = s.at("episode_length").get<int>();
-    const auto obs = s.at("observation").get<std::vector<float>>();
-    observation_ = Eigen::Map<const Eigen::VectorXf>(obs.data(), static_cast<Eigen::Index>(obs.size()));
-    robot_.RestoreState(s.at("robot").get<std::vector<double>>());
-    task_.RestoreState(s.at("task").get<std::vector<double>>());
+    if (environment) {
+      episode_return_ = s.at("episode_return").get<double>();
+      episode_length_ = s.at("episode_length").get<int>();
+      const auto obs = s.at("observation").get<std::vector<float>>();
+      observation_ = Eigen::Map<const Eigen::VectorXf>(obs.data(), static_cast<Eigen::Index>(obs.size()));
+      robot_.RestoreState(s.at("robot").get<std::vector<double>>());
+      task_.RestoreState(s.at("task").get<std::vector<double>>());
+    }
     soft_limit_.RestoreState(s.at("soft_limit").get<std::vector<double>>());
     surprise_.RestoreState(s.at("surprise").get<std::vector<double>>());
     interval_.RestoreState(s.at("interval").get<std::vector<double>>());
@@ -307,7 +318,7 @@ void Trainer::SaveCheckpoint() {
   });
 }
 
-void Trainer::LoadCheckpoint(const std::filesystem::path& checkpoint) {
+void Trainer::LoadCheckpoint(const std::filesystem::path& checkpoint, bool environment) {
   const std::filesystem::path state_path = checkpoint / kStateFile;
   std::ifstream in(state_path);
   nlohmann::json state;
@@ -319,8 +330,9 @@ void Trainer::LoadCheckpoint(const std::filesystem::path& checkpoint) {
   LoadAgent(agent_, checkpoint / kAgentFile);
   buffer_ = ReplayBuffer::Load(checkpoint / kReplayFile);
   if (safety_) LoadSafetyCritic(safety_->critic, checkpoint / kSafetyFile);
-  RestoreStateJson(state, state_path.string());
-  log_("resumed from " + checkpoint.string() + " at step " + std::to_string(counters_.step));
+  RestoreStateJson(state, state_path.string(), environment);
+  log_((environment ? "resumed from " : "continuing the learning state of ") + checkpoint.string() + " at step " +
+       std::to_string(counters_.step));
 }
 
 void Trainer::Finish() {

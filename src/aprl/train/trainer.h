@@ -42,6 +42,12 @@ class Trainer {
   // Continues from the newest valid checkpoint of the run folder, if there is one; returns its step (0 when
   // starting fresh). Refused checkpoints are reported through `log`.
   int64_t ResumeFromCheckpoint();
+  // Fine-tuning: takes the learning state of another run's `checkpoint` (networks, optimisers, replay
+  // buffer, limit state, counters) into this trainer's own environment, where the robot starts a fresh
+  // episode, and saves it as this run's first checkpoint so the run resumes like any other. Returns the step.
+  int64_t ContinueFrom(const std::filesystem::path& checkpoint);
+  // Called after every environment step with the new step count (e.g. to record a video clip).
+  void set_step_hook(std::function<void(int64_t)> hook) { step_hook_ = std::move(hook); }
   // Trains until config.train.steps, or until `stop` becomes true or the step reaches `pause_at` (if > 0):
   // then it checkpoints and returns false. Returns true when the run is complete (final networks and
   // summary.json written).
@@ -65,11 +71,12 @@ class Trainer {
   void Update(double soft_limit);
   void EndInterval();
   void SaveCheckpoint();
-  void LoadCheckpoint(const std::filesystem::path& checkpoint);
+  // `environment` false skips the robot and task state (a checkpoint from another scene).
+  void LoadCheckpoint(const std::filesystem::path& checkpoint, bool environment = true);
   // The counters that both the checkpoint state and summary.json carry, under the same names.
   void AddCounters(nlohmann::json& j) const;
   nlohmann::json StateJson() const;
-  void RestoreStateJson(const nlohmann::json& state, const std::string& origin);
+  void RestoreStateJson(const nlohmann::json& state, const std::string& origin, bool environment);
   void Finish();
   // Whether the method acts through the soft limit A (soft penalty or hard clip), not a box or nothing.
   bool UsesSoftLimit() const { return config_.limits.mode == "soft" || config_.limits.mode == "hard"; }
@@ -78,6 +85,7 @@ class Trainer {
   Config config_;
   std::filesystem::path run_dir_;
   std::function<void(const std::string&)> log_;
+  std::function<void(int64_t)> step_hook_;
   MujocoGo1 robot_;
   Go1WalkTask task_;
   DroqAgent agent_;

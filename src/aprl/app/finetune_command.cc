@@ -1,0 +1,82 @@
+// `aprl finetune`: continue a run's training in a scenario (DESIGN.md §5) from its newest checkpoint, in a
+// new run folder, with the evaluation protocol before and after. The original run is only read.
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+
+#include "aprl/app/commands.h"
+#include "aprl/app/stop_signal.h"
+#include "aprl/core/error.h"
+#include "aprl/eval/policy_eval.h"
+#include "aprl/train/checkpoint_store.h"
+#include "aprl/train/run_folder.h"
+#include "aprl/train/scenario.h"
+#include "aprl/train/trainer.h"
+
+namespace aprl {
+namespace {
+
+struct FinetuneOptions {
+  std::string run;
+  std::string scenario;
+  int steps = 3000;
+  std::string out;
+  bool force = false;
+};
+
+void Log(const std::string& line) { std::cerr << line << "\n"; }
+
+std::filesystem::path NewestCheckpoint(const std::filesystem::path& run) {
+  const auto latest = CheckpointStore(run).LatestValid(Log);
+  if (!latest) throw InputError(run.string() + " has no valid checkpoint to fine-tune from");
+  return *latest;
+}
+
+// Copies the source's learning curve so the new run's metrics.csv continues it.
+void CopyMetrics(const std::filesystem::path& from, const std::filesystem::path& to) {
+  if (!std::filesystem::exists(from / kMetricsFile)) return;
+  std::filesystem::copy_file(from / kMetricsFile, to / kMetricsFile,
+                             std::filesystem::copy_options::overwrite_existing);
+}
+
+}  // namespace
+
+void AddFinetuneCommand(CLI::App& app) {
+  auto o = std::make_shared<FinetuneOptions>();
+  CLI::App* command =
+      app.add_subcommand("finetune", "Continue a run's training in a scenario, with evaluations before and after");
+  command->add_option("--run", o->run, "run folder to start from (read only)")->required();
+  command->add_option("--scenario", o->scenario, "flat, ramp, mattress, grass, frozen_joint")->required();
+  command->add_option("--steps", o->steps, "environment steps of fine-tuning (default 3000)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--out", o->out, "new run folder (default <run>_ft_<scenario>)");
+  command->add_flag("--force", o->force, "replace a run already in --out");
+  command->callback([o] {
+    const std::filesystem::path source(o->run), checkpoint = NewestCheckpoint(source);
+    const std::filesystem::path out = o->out.empty() ? source.string() + "_ft_" + o->scenario : o->out;
+    if (std::filesystem::weakly_canonical(out) == std::filesystem::weakly_canonical(source)) {
+      throw InputError("--out must differ from --run: fine-tuning never modifies the original run");
+    }
+    Config config = WithScenario(LoadRunConfig(source), o->scenario);
+    config.train.steps = static_cast<int>(CheckpointStore::StepOf(checkpoint)) + o->steps;
+    config.train.eval_seconds = 0;  // evaluated here, before and after, with the scenario's protocol
+    Trainer trainer(config, out, Log, isatty(STDERR_FILENO) != 0);
+    CreateRunFolder(out, config, o->force);
+    CopyMetrics(source, out);
+    const int64_t start = trainer.ContinueFrom(checkpoint);
+
+    const PolicyEval before = EvaluatePolicy(config, trainer.agent(), o->scenario);
+    WriteEvalResult(out, o->scenario + "_before", ToJson(before));
+    std::cout << "before fine-tuning (step " << start << ")\n" << Table(before) << std::flush;
+    Log("fine-tuning " + std::to_string(o->steps) + " steps in " + o->scenario + " into " + out.string());
+    if (!trainer.Run(InstallStopSignals())) std::exit(130);
+    const PolicyEval after = EvaluatePolicy(config, trainer.agent(), o->scenario);
+    WriteEvalResult(out, o->scenario, ToJson(after));
+    AddToSummary(out, "eval_before", ToJson(before));
+    AddToSummary(out, "eval", ToJson(after));
+    std::cout << "after fine-tuning (step " << trainer.step() << ")\n" << Table(after);
+  });
+}
+
+}  // namespace aprl
