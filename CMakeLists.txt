@@ -22,6 +22,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
+# Offscreen rendering for `aprl render` and training clips (Debian's libosmesa6-dev: software OpenGL).
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(APRL_NATIVE)
@@ -39,9 +42,10 @@ target_compile_definitions(aprl_core PUBLIC
   # Products of our sizes (up to 256 x 256 x 256) then pack into stack buffers instead of the heap, so an
   # update allocates nothing (perf_notes.md, lesson 1).
   EIGEN_STACK_ALLOCATION_LIMIT=1048576)
+target_include_directories(aprl_core PRIVATE ${OSMESA_INCLUDE_DIR})
 target_link_libraries(aprl_core PUBLIC
   Eigen3::Eigen mujoco::mujoco tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-  OpenMP::OpenMP_CXX Threads::Threads)
+  OpenMP::OpenMP_CXX Threads::Threads ${OSMESA_LIBRARY})
 
 file(GLOB APRL_APP_SOURCES CONFIGURE_DEPENDS src/aprl/app/*.cc)
 add_executable(aprl ${APRL_APP_SOURCES})

@@ -1,42 +1,15 @@
 // `aprl env-check` run as a user runs it: the built binary, its JSON output and its exit codes.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
-#include <string>
+
+#include "testing/run_aprl.h"
 
 namespace aprl {
 namespace {
 
 using ::testing::HasSubstr;
-
-struct CommandRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-CommandRun RunAprl(const std::string& arguments) {
-  const std::string err_path = testing::TempDir() + "/env_check_stderr.txt";
-  const std::string command = std::string(APRL_BINARY) + " " + arguments + " 2>" + err_path;
-  CommandRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::stringstream err;
-  err << std::ifstream(err_path).rdbuf();
-  run.err = err.str();
-  return run;
-}
 
 TEST(EnvCheckCommandTest, JsonReportsAStandingRobot) {
   const CommandRun run = RunAprl("env-check --json --seconds 2 --timing-steps 200");

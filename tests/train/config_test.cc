@@ -30,6 +30,10 @@ std::string ErrorOf(const std::filesystem::path& path, const std::vector<std::st
 TEST(ConfigTest, DefaultPresetEqualsBuiltInDefaults) {
   // configs/aprl.toml is documentation of the defaults: it must not drift from the settings structs.
   EXPECT_EQ(ConfigToToml(LoadConfig(DefaultConfigPath(), {})), ConfigToToml(Config{}));
+  // and it lists every key, as `aprl show-config` prints them
+  std::ifstream in(DefaultConfigPath());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, HasSubstr(ConfigToToml(Config{})));
 }
 
 TEST(ConfigTest, FileAndOverridesSetValues) {

@@ -12,6 +12,7 @@ void AddTrainCommand(CLI::App& app);
 void AddResumeCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddFinetuneCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
 void AddEnvCheckCommand(CLI::App& app);
 
 }  // namespace aprl

@@ -32,7 +32,7 @@ void AddEvalCommand(CLI::App& app) {
       ->check(CLI::Range(0.05, 3600.0));
   command->add_flag("--json", o->json, "print one JSON object");
   command->callback([o] {
-    Config config = WithScenario(LoadRunConfig(o->run), o->scenario);
+    Config config = RunConfigInScenario(o->run, o->scenario);
     if (o->episodes > 0) config.eval.episodes = o->episodes;
     if (o->seconds > 0) config.eval.seconds = o->seconds;
     config.eval.max_seconds = std::max(config.eval.max_seconds, config.eval.seconds);

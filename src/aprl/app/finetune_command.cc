@@ -2,6 +2,7 @@
 // new run folder, with the evaluation protocol before and after. The original run is only read.
 #include <unistd.h>
 
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include "aprl/core/error.h"
 #include "aprl/eval/policy_eval.h"
 #include "aprl/train/checkpoint_store.h"
+#include "aprl/train/interval_metrics.h"
 #include "aprl/train/run_folder.h"
 #include "aprl/train/scenario.h"
 #include "aprl/train/trainer.h"
@@ -22,6 +24,7 @@ struct FinetuneOptions {
   std::string scenario;
   int steps = 3000;
   std::string out;
+  std::vector<std::string> overrides;
   bool force = false;
 };
 
@@ -33,9 +36,17 @@ std::filesystem::path NewestCheckpoint(const std::filesystem::path& run) {
   return *latest;
 }
 
-// Copies the source's learning curve so the new run's metrics.csv continues it.
+// Copies the source's learning curve so the new run's metrics.csv continues it, when its columns are this
+// version's (a run from an older layout starts its curve at the fine-tuning).
 void CopyMetrics(const std::filesystem::path& from, const std::filesystem::path& to) {
-  if (!std::filesystem::exists(from / kMetricsFile)) return;
+  std::ifstream in(from / kMetricsFile);
+  std::string header, expected;
+  if (!std::getline(in, header)) return;
+  for (const std::string& column : IntervalMetrics::Columns()) expected += (expected.empty() ? "" : ",") + column;
+  if (header != expected) {
+    Log((from / kMetricsFile).string() + " has another column layout; the new metrics.csv starts at the fine-tuning");
+    return;
+  }
   std::filesystem::copy_file(from / kMetricsFile, to / kMetricsFile,
                              std::filesystem::copy_options::overwrite_existing);
 }
@@ -51,6 +62,8 @@ void AddFinetuneCommand(CLI::App& app) {
   command->add_option("--steps", o->steps, "environment steps of fine-tuning (default 3000)")
       ->check(CLI::PositiveNumber);
   command->add_option("--out", o->out, "new run folder (default <run>_ft_<scenario>)");
+  command->add_option("--set", o->overrides, "override one key of the run's config, e.g. --set agent.utd=10")
+      ->take_all();
   command->add_flag("--force", o->force, "replace a run already in --out");
   command->callback([o] {
     const std::filesystem::path source(o->run), checkpoint = NewestCheckpoint(source);
@@ -58,7 +71,7 @@ void AddFinetuneCommand(CLI::App& app) {
     if (std::filesystem::weakly_canonical(out) == std::filesystem::weakly_canonical(source)) {
       throw InputError("--out must differ from --run: fine-tuning never modifies the original run");
     }
-    Config config = WithScenario(LoadRunConfig(source), o->scenario);
+    Config config = RunConfigInScenario(source, o->scenario, o->overrides);
     config.train.steps = static_cast<int>(CheckpointStore::StepOf(checkpoint)) + o->steps;
     config.train.eval_seconds = 0;  // evaluated here, before and after, with the scenario's protocol
     Trainer trainer(config, out, Log, isatty(STDERR_FILENO) != 0);

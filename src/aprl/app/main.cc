@@ -1,4 +1,5 @@
 // `aprl`: the command line. Bad input (config keys, values, options, files) exits with code 2.
+#include <csignal>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -9,12 +10,15 @@
 
 int main(int argc, char** argv) {
   aprl::TuneAllocator();
+  // A video encoder (ffmpeg on a pipe) that dies must surface as a write error, not kill the process.
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"aprl: learning to walk with adaptive policy regularization (APRL) on the Unitree Go1"};
   app.require_subcommand(1);
   aprl::AddTrainCommand(app);
   aprl::AddResumeCommand(app);
   aprl::AddEvalCommand(app);
   aprl::AddFinetuneCommand(app);
+  aprl::AddRenderCommand(app);
   aprl::AddShowConfigCommand(app);
   aprl::AddBenchCommand(app);
   aprl::AddEnvCheckCommand(app);

@@ -8,6 +8,7 @@
 #include "aprl/app/config_options.h"
 #include "aprl/app/stop_signal.h"
 #include "aprl/eval/policy_eval.h"
+#include "aprl/eval/policy_video.h"
 #include "aprl/train/run_folder.h"
 #include "aprl/train/trainer.h"
 
@@ -16,8 +17,24 @@ namespace {
 
 void Log(const std::string& line) { std::cerr << line << "\n"; }
 
+// Every train.video_every steps, a clip of the current deterministic policy into run/videos/ (drawn in its
+// own simulator, so training continues exactly as without it).
+void InstallVideoClips(const Config& config, const std::filesystem::path& run_dir, Trainer& trainer) {
+  if (config.train.video_every <= 0) return;
+  std::filesystem::create_directories(run_dir / kVideoFolder);
+  trainer.set_step_hook([&config, run_dir, &trainer](int64_t step) {
+    if (step % config.train.video_every != 0) return;
+    VideoSettings video;
+    video.seconds = config.train.video_seconds;
+    const std::filesystem::path path = run_dir / kVideoFolder / ("step_" + std::to_string(step) + ".mp4");
+    RecordPolicyVideo(config, trainer.agent(), video, path);
+    Log("step " + std::to_string(step) + ": clip " + path.string());
+  });
+}
+
 // Trains `run_dir` to its configured length; exits 130 when stopped by a signal (after the checkpoint).
 void TrainToEnd(const Config& config, const std::filesystem::path& run_dir, Trainer& trainer) {
+  InstallVideoClips(config, run_dir, trainer);
   if (!trainer.Run(InstallStopSignals())) std::exit(130);
   if (config.train.eval_seconds > 0) {
     // the protocol in the run's own scene, with the velocity window of train.eval_seconds
@@ -36,6 +53,7 @@ struct TrainOptions {
   int steps = 0;
   int seed = -1;
   std::string out;
+  int video_every = 0;
   bool force = false;
 };
 
@@ -54,8 +72,11 @@ void AddTrainCommand(CLI::App& app) {
   command->add_option("--seed", o->seed, "run seed (overrides run.seed)")->check(CLI::NonNegativeNumber);
   command->add_option("--out", o->out, "run folder (default runs/<preset>_s<seed>)");
   command->add_flag("--force", o->force, "replace a run already in the folder");
+  command->add_option("--video-every", o->video_every, "save a clip every N steps (sets train.video_every)")
+      ->check(CLI::NonNegativeNumber);
   command->callback([o] {
     ConfigOptions options = o->config;
+    if (o->video_every > 0) options.overrides.push_back("train.video_every=" + std::to_string(o->video_every));
     if (o->steps > 0) options.overrides.push_back("train.steps=" + std::to_string(o->steps));
     if (o->seed >= 0) options.overrides.push_back("run.seed=" + std::to_string(o->seed));
     const Config config = LoadConfig(options);

@@ -253,6 +253,7 @@ RobotState MujocoGo1::Act(const JointVector& target) {
     if (k == substeps_ - 1) std::copy(d->qpos, d->qpos + m->nq, qpos_before_kinematics_.begin());
     mj_step1(m, d);
     if (record) Record();
+    if (substep_hook_) substep_hook_();
   }
   prev_target_ = target;
   return Delayed();

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,6 +53,8 @@ class MujocoGo1 : public Robot {
   // acceleration means MuJoCo reset its own state mid-step: the step's transition is not physical.
   std::string TakeWarnings();
   int latency_steps() const { return latency_steps_; }
+  // Called after every physics substep of Act (e.g. to draw video frames between control steps).
+  void set_substep_hook(std::function<void()> hook) { substep_hook_ = std::move(hook); }
   // Whether joint j is pinned by the scene (a one-joint equality); its actuator then gets no torque.
   bool frozen(int j) const { return frozen_[j]; }
 
@@ -109,6 +112,7 @@ class MujocoGo1 : public Robot {
   JointVector prev_target_ = JointVector::Zero();
   JointVector set_point_ = JointVector::Zero();
   double start_x_ = 0, start_y_ = 0;
+  std::function<void()> substep_hook_;
   int push_counter_ = 0;
   Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
   Rng push_rng_;

@@ -179,6 +179,8 @@ void AddTrainKeys(ConfigSchema& s, TrainSettings& c) {
   s.AddInt("train.checkpoint_every", &c.checkpoint_every, 1, kMax, "steps between checkpoints");
   s.AddInt("train.keep_checkpoints", &c.keep_checkpoints, 1, 100, "newest checkpoints kept");
   s.AddDouble("train.eval_seconds", &c.eval_seconds, 0.0, 3600.0, "deterministic evaluation at the end, s");
+  s.AddInt("train.video_every", &c.video_every, 0, kMax, "steps between video clips in videos/; 0 = none");
+  s.AddDouble("train.video_seconds", &c.video_seconds, 0.1, 600.0, "simulated length of each clip, s");
 }
 
 void AddEvalKeys(ConfigSchema& s, EvalSettings& c) {

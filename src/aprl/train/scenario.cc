@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "aprl/core/error.h"
+#include "aprl/train/run_folder.h"
 
 namespace aprl {
 namespace {
@@ -32,11 +33,10 @@ std::filesystem::path ScenarioPath(const std::string& name) {
   return ScenarioFolder() / (name + ".toml");
 }
 
-Config WithScenario(const Config& config, const std::string& name) {
-  Config out = config;
-  ApplyConfigFile(ScenarioPath(name), out);
-  ValidateConfig(out);
-  return out;
+Config RunConfigInScenario(const std::filesystem::path& run, const std::string& name,
+                           const std::vector<std::string>& overrides) {
+  LoadRunConfig(run);  // names the folder when it holds no run
+  return LoadConfigLayers({run / kRunConfigFile, ScenarioPath(name)}, overrides);
 }
 
 }  // namespace aprl

@@ -15,7 +15,9 @@ namespace aprl {
 std::vector<std::string> ScenarioNames();
 // configs/scenarios/<name>.toml; InputError listing the valid names when there is no such scenario.
 std::filesystem::path ScenarioPath(const std::string& name);
-// `config` with the scenario's keys applied, validated.
-Config WithScenario(const Config& config, const std::string& name);
+// The config of the run folder `run` with the scenario's keys applied, then the "section.key=value"
+// overrides, validated. InputError when `run` is not a run folder or the scenario is unknown.
+Config RunConfigInScenario(const std::filesystem::path& run, const std::string& name,
+                           const std::vector<std::string>& overrides = {});
 
 }  // namespace aprl

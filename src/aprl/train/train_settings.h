@@ -12,6 +12,8 @@ struct TrainSettings {
   int checkpoint_every = 5000;    // steps between checkpoints (also on SIGINT / SIGTERM and at the end)
   int keep_checkpoints = 2;       // newest checkpoints kept
   double eval_seconds = 20.0;     // deterministic evaluation at the end of the run; 0 = none
+  int video_every = 0;         // steps between video clips of the deterministic policy (run/videos/); 0 = none
+  double video_seconds = 5.0;  // simulated length of each clip, s
 };
 
 }  // namespace aprl
