@@ -26,9 +26,8 @@ TEST(EnvCheckCommandTest, JsonReportsAStandingRobot) {
   EXPECT_LT(j.at("max_abs_roll_deg").get<double>(), 30.0);
   EXPECT_LT(j.at("max_abs_pitch_deg").get<double>(), 30.0);
   EXPECT_GT(j.at("realtime_factor").get<double>(), 0.0);
-  EXPECT_EQ(j.at("reward_terms"),
-            nlohmann::json(
-                {"velocity", "pose", "smooth_torque", "roll_rate", "pitch_rate", "yaw_change", "action_cost"}));
+  EXPECT_EQ(j.at("reward_terms"), nlohmann::json({"velocity", "pose", "smooth_torque", "roll_rate",
+                                                  "pitch_rate", "yaw_change", "action_cost"}));
 }
 
 TEST(EnvCheckCommandTest, SummaryWithoutJson) {

@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 // Small layers, utd 2, the 5 ms physics step, short evaluations: seconds per command.
 constexpr char kSmall[] =
     " --set agent.utd=2 --set agent.batch_size=32 --set 'agent.actor_hidden=[32,32]'"
-    " --set 'agent.critic_hidden=[32,32]' --set 'agent.dynamics_hidden=[32,32]' --set agent.replay_capacity=1000"
+    " --set 'agent.critic_hidden=[32,32]' --set 'agent.dynamics_hidden=[32,32]' --set "
+    "agent.replay_capacity=1000"
     " --set sim.physics_dt=0.005 --set train.start_training=40 --set train.checkpoint_every=60"
     " --set train.log_every=20 --set train.eval_seconds=0 --set eval.episodes=2 --set eval.seconds=0.5"
     " --set eval.max_seconds=1";
@@ -58,7 +59,8 @@ TEST(ScenarioCommandsTest, EvalWritesTheProtocolsResultPerScenario) {
   }
   EXPECT_EQ(ReadJson(dir / "eval" / "ramp.json"), j);
 
-  const CommandRun frozen = RunAprl("eval --json --episodes 1 --run " + dir.string() + " --scenario frozen_joint");
+  const CommandRun frozen =
+      RunAprl("eval --json --episodes 1 --run " + dir.string() + " --scenario frozen_joint");
   ASSERT_EQ(frozen.exit_code, 0) << frozen.err;
   EXPECT_TRUE(nlohmann::json::parse(frozen.out).at("finish_time_s").is_null());  // velocity only
 
@@ -78,8 +80,8 @@ TEST(ScenarioCommandsTest, FinetuneContinuesInANewFolderAndLeavesTheOriginalUnto
   const fs::path out = fs::path(::testing::TempDir()) / "finetune_grass";
   fs::remove_all(out);
   const auto before = Listing(dir);
-  const CommandRun run = RunAprl("finetune --run " + dir.string() + " --scenario grass --steps 30 --out " +
-                                 out.string());
+  const CommandRun run =
+      RunAprl("finetune --run " + dir.string() + " --scenario grass --steps 30 --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("before fine-tuning (step 120)"));
   EXPECT_THAT(run.out, HasSubstr("after fine-tuning (step 150)"));
@@ -100,8 +102,10 @@ TEST(ScenarioCommandsTest, FinetuneContinuesInANewFolderAndLeavesTheOriginalUnto
   // the fine-tuned run resumes like any other
   EXPECT_EQ(RunAprl("resume --run " + out.string()).exit_code, 0);
 
-  EXPECT_EQ(RunAprl("finetune --run " + dir.string() + " --scenario ramp --out " + dir.string()).exit_code, 2);
-  const CommandRun again = RunAprl("finetune --run " + dir.string() + " --scenario ramp --out " + out.string());
+  EXPECT_EQ(RunAprl("finetune --run " + dir.string() + " --scenario ramp --out " + dir.string()).exit_code,
+            2);
+  const CommandRun again =
+      RunAprl("finetune --run " + dir.string() + " --scenario ramp --out " + out.string());
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_THAT(again.err, HasSubstr("already holds a run"));
   EXPECT_EQ(Listing(dir), before);
@@ -113,7 +117,8 @@ std::vector<std::vector<uint8_t>> DecodeFrames(const fs::path& video, int width,
   FILE* pipe = popen(command.c_str(), "r");
   std::vector<std::vector<uint8_t>> frames;
   std::vector<uint8_t> frame(static_cast<size_t>(width) * height * 3);
-  while (pipe != nullptr && fread(frame.data(), 1, frame.size(), pipe) == frame.size()) frames.push_back(frame);
+  while (pipe != nullptr && fread(frame.data(), 1, frame.size(), pipe) == frame.size())
+    frames.push_back(frame);
   if (pipe != nullptr) pclose(pipe);
   return frames;
 }
@@ -126,8 +131,10 @@ double PixelStd(const std::vector<uint8_t>& frame) {
 }
 
 int ProbedFrameCount(const fs::path& video) {
-  const std::string command = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                              "stream=nb_read_frames -of csv=p=0 '" + video.string() + "'";
+  const std::string command =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames -of csv=p=0 '" +
+      video.string() + "'";
   FILE* pipe = popen(command.c_str(), "r");
   int frames = -1;
   if (pipe != nullptr && fscanf(pipe, "%d", &frames) != 1) frames = -1;
@@ -142,8 +149,10 @@ TEST(ScenarioCommandsTest, RenderWritesAVideoWithTheExpectedFramesAndTrainingSav
 
   const fs::path video = fs::path(::testing::TempDir()) / "render.mp4";
   fs::remove(video);
-  const CommandRun run = RunAprl("render --run " + dir.string() + " --scenario mattress --seconds 1 --width 320 "
-                                 "--height 240 --out " + video.string());
+  const CommandRun run = RunAprl("render --run " + dir.string() +
+                                 " --scenario mattress --seconds 1 --width 320 "
+                                 "--height 240 --out " +
+                                 video.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(ProbedFrameCount(video), 30);
   const auto frames = DecodeFrames(video, 320, 240);

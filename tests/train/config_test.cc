@@ -1,9 +1,9 @@
 #include "aprl/train/config.h"
 
-#include <fstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "aprl/core/error.h"
 
@@ -38,7 +38,8 @@ TEST(ConfigTest, DefaultPresetEqualsBuiltInDefaults) {
 
 TEST(ConfigTest, FileAndOverridesSetValues) {
   const auto path = WriteFile("a.toml", "[agent]\nutd = 10\nactor_hidden = [64, 32]\n[robot]\nkp = 25\n");
-  const Config c = LoadConfig(path, {"agent.utd=5", "sim.scene=assets/go1/other.xml", "task.velocity_noise_std=0"});
+  const Config c =
+      LoadConfig(path, {"agent.utd=5", "sim.scene=assets/go1/other.xml", "task.velocity_noise_std=0"});
   EXPECT_EQ(c.agent.utd, 5);
   EXPECT_EQ(c.agent.actor_hidden, (std::vector<int>{64, 32}));
   EXPECT_DOUBLE_EQ(c.robot.kp, 25.0);  // an integer is accepted for a number

@@ -13,7 +13,7 @@ void AddConfigOptions(CLI::App* command, ConfigOptions* options) {
 
 Config LoadConfig(const ConfigOptions& options) {
   std::vector<std::filesystem::path> files = {options.path.empty() ? DefaultConfigPath()
-                                                                  : std::filesystem::path(options.path)};
+                                                                   : std::filesystem::path(options.path)};
   if (!options.scenario.empty()) files.push_back(ScenarioPath(options.scenario));
   return LoadConfigLayers(files, options.overrides);
 }

@@ -1,10 +1,9 @@
 // The --config and --set options shared by every subcommand that reads a config.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "aprl/train/config.h"
 

@@ -27,7 +27,8 @@ void AddEvalCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("eval", "Evaluate a run's deterministic policy in a scenario");
   command->add_option("--run", o->run, "run folder")->required();
   command->add_option("--scenario", o->scenario, "flat (default), ramp, mattress, grass, frozen_joint");
-  command->add_option("--episodes", o->episodes, "episodes (default eval.episodes = 3)")->check(CLI::Range(1, 1000));
+  command->add_option("--episodes", o->episodes, "episodes (default eval.episodes = 3)")
+      ->check(CLI::Range(1, 1000));
   command->add_option("--seconds", o->seconds, "velocity window, s (default eval.seconds = 20)")
       ->check(CLI::Range(0.05, 3600.0));
   command->add_flag("--json", o->json, "print one JSON object");

@@ -42,9 +42,11 @@ void CopyMetrics(const std::filesystem::path& from, const std::filesystem::path&
   std::ifstream in(from / kMetricsFile);
   std::string header, expected;
   if (!std::getline(in, header)) return;
-  for (const std::string& column : IntervalMetrics::Columns()) expected += (expected.empty() ? "" : ",") + column;
+  for (const std::string& column : IntervalMetrics::Columns())
+    expected += (expected.empty() ? "" : ",") + column;
   if (header != expected) {
-    Log((from / kMetricsFile).string() + " has another column layout; the new metrics.csv starts at the fine-tuning");
+    Log((from / kMetricsFile).string() +
+        " has another column layout; the new metrics.csv starts at the fine-tuning");
     return;
   }
   std::filesystem::copy_file(from / kMetricsFile, to / kMetricsFile,
@@ -55,8 +57,8 @@ void CopyMetrics(const std::filesystem::path& from, const std::filesystem::path&
 
 void AddFinetuneCommand(CLI::App& app) {
   auto o = std::make_shared<FinetuneOptions>();
-  CLI::App* command =
-      app.add_subcommand("finetune", "Continue a run's training in a scenario, with evaluations before and after");
+  CLI::App* command = app.add_subcommand(
+      "finetune", "Continue a run's training in a scenario, with evaluations before and after");
   command->add_option("--run", o->run, "run folder to start from (read only)")->required();
   command->add_option("--scenario", o->scenario, "flat, ramp, mattress, grass, frozen_joint")->required();
   command->add_option("--steps", o->steps, "environment steps of fine-tuning (default 3000)")

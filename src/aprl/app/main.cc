@@ -1,8 +1,7 @@
 // `aprl`: the command line. Bad input (config keys, values, options, files) exits with code 2.
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "aprl/app/commands.h"
 #include "aprl/core/error.h"

@@ -25,7 +25,8 @@ void AddRenderCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("render", "Render a video of a run's deterministic policy");
   command->add_option("--run", o->run, "run folder")->required();
   command->add_option("--scenario", o->scenario, "flat (default), ramp, mattress, grass, frozen_joint");
-  command->add_option("--seconds", o->video.seconds, "simulated seconds (default 10)")->check(CLI::Range(0.05, 3600.0));
+  command->add_option("--seconds", o->video.seconds, "simulated seconds (default 10)")
+      ->check(CLI::Range(0.05, 3600.0));
   command->add_option("--out", o->out, "video file (.mp4)")->required();
   command->add_option("--width", o->video.width, "pixels (default 640)")->check(CLI::Range(16, 4096));
   command->add_option("--height", o->video.height, "pixels (default 480)")->check(CLI::Range(16, 4096));
@@ -34,8 +35,8 @@ void AddRenderCommand(CLI::App& app) {
     const Config config = RunConfigInScenario(o->run, o->scenario);
     const std::unique_ptr<DroqAgent> agent = LoadTrainedAgent(o->run, config);
     const int64_t frames = RecordPolicyVideo(config, *agent, o->video, o->out);
-    std::cout << "wrote " << o->out << ": " << frames << " frames, " << o->video.width << "x" << o->video.height
-              << " at " << o->video.fps << " fps\n";
+    std::cout << "wrote " << o->out << ": " << frames << " frames, " << o->video.width << "x"
+              << o->video.height << " at " << o->video.fps << " fps\n";
   });
 }
 

@@ -68,7 +68,8 @@ void AddTrainCommand(CLI::App& app) {
   auto o = std::make_shared<TrainOptions>();
   CLI::App* command = app.add_subcommand("train", "Train a policy from scratch into a run folder");
   AddConfigOptions(command, &o->config);
-  command->add_option("--steps", o->steps, "environment steps (overrides train.steps)")->check(CLI::PositiveNumber);
+  command->add_option("--steps", o->steps, "environment steps (overrides train.steps)")
+      ->check(CLI::PositiveNumber);
   command->add_option("--seed", o->seed, "run seed (overrides run.seed)")->check(CLI::NonNegativeNumber);
   command->add_option("--out", o->out, "run folder (default runs/<preset>_s<seed>)");
   command->add_flag("--force", o->force, "replace a run already in the folder");
@@ -76,7 +77,8 @@ void AddTrainCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   command->callback([o] {
     ConfigOptions options = o->config;
-    if (o->video_every > 0) options.overrides.push_back("train.video_every=" + std::to_string(o->video_every));
+    if (o->video_every > 0)
+      options.overrides.push_back("train.video_every=" + std::to_string(o->video_every));
     if (o->steps > 0) options.overrides.push_back("train.steps=" + std::to_string(o->steps));
     if (o->seed >= 0) options.overrides.push_back("run.seed=" + std::to_string(o->seed));
     const Config config = LoadConfig(options);
@@ -95,7 +97,8 @@ void AddResumeCommand(CLI::App& app) {
   auto o = std::make_shared<ResumeOptions>();
   CLI::App* command = app.add_subcommand("resume", "Continue a stopped run from its newest valid checkpoint");
   command->add_option("--run", o->run, "run folder")->required();
-  command->add_option("--steps", o->steps, "new total length (to extend a finished run)")->check(CLI::PositiveNumber);
+  command->add_option("--steps", o->steps, "new total length (to extend a finished run)")
+      ->check(CLI::PositiveNumber);
   command->callback([o] {
     std::vector<std::string> overrides;
     if (o->steps > 0) overrides.push_back("train.steps=" + std::to_string(o->steps));

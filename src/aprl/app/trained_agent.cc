@@ -11,14 +11,15 @@
 namespace aprl {
 
 std::unique_ptr<DroqAgent> LoadTrainedAgent(const std::filesystem::path& run, const Config& config) {
-  auto agent =
-      std::make_unique<DroqAgent>(kObservationDim, kActionDim, config.agent, static_cast<uint64_t>(config.run.seed));
+  auto agent = std::make_unique<DroqAgent>(kObservationDim, kActionDim, config.agent,
+                                           static_cast<uint64_t>(config.run.seed));
   if (std::filesystem::exists(run / kFinalFolder / "actor.safetensors")) {
     LoadAgentNetworks(*agent, run / kFinalFolder);
     return agent;
   }
   const auto latest = CheckpointStore(run).LatestValid([](const std::string& w) { std::cerr << w << "\n"; });
-  if (!latest) throw InputError(run.string() + " has neither final/ networks nor a valid checkpoint to evaluate");
+  if (!latest)
+    throw InputError(run.string() + " has neither final/ networks nor a valid checkpoint to evaluate");
   LoadAgent(*agent, *latest / "agent.safetensors");
   return agent;
 }

@@ -21,7 +21,8 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
     : path_(path), frame_bytes_(static_cast<size_t>(width) * height * 3) {
   const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
   if (!std::filesystem::is_directory(folder)) {
-    throw InputError("cannot write video " + path.string() + ": folder " + folder.string() + " does not exist");
+    throw InputError("cannot write video " + path.string() + ": folder " + folder.string() +
+                     " does not exist");
   }
   if (width % 2 != 0 || height % 2 != 0) {
     throw InputError("video size " + std::to_string(width) + "x" + std::to_string(height) +
@@ -29,10 +30,10 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
   }
   partial_ = path;
   partial_ += ".partial";
-  const std::string command = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " + std::to_string(width) +
-                              "x" + std::to_string(height) + " -r " + std::to_string(fps) +
-                              " -i - -c:v libx264 -pix_fmt yuv420p -preset veryfast -crf 23 -f mp4 " +
-                              ShellQuote(partial_.string());
+  const std::string command =
+      "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " + std::to_string(width) + "x" +
+      std::to_string(height) + " -r " + std::to_string(fps) +
+      " -i - -c:v libx264 -pix_fmt yuv420p -preset veryfast -crf 23 -f mp4 " + ShellQuote(partial_.string());
   pipe_ = popen(command.c_str(), "w");
   if (pipe_ == nullptr) throw InputError("cannot start ffmpeg (install Debian's ffmpeg package)");
 }
@@ -59,8 +60,8 @@ void VideoWriter::Close() {
   if (status != 0) {
     std::error_code ignored;
     std::filesystem::remove(partial_, ignored);
-    throw std::runtime_error("ffmpeg failed writing " + path_.string() + " (status " + std::to_string(status) +
-                             "; is Debian's ffmpeg installed?)");
+    throw std::runtime_error("ffmpeg failed writing " + path_.string() + " (status " +
+                             std::to_string(status) + "; is Debian's ffmpeg installed?)");
   }
   std::filesystem::rename(partial_, path_);
 }

@@ -6,11 +6,11 @@ namespace aprl {
 
 struct EvalSettings {
   int episodes = 3;
-  double seconds = 20.0;            // window of the mean forward velocity, s
-  double path_length = 4.0;         // m along the path's axis (+x from the start)
-  double max_seconds = 60.0;        // an episode that has not covered the path by then ends, s
-  double max_lateral_drift = 0.5;   // m off the path's axis; beyond it the robot is put back on the path
-  bool report_finish_time = true;   // off where the paper reports velocity only (frozen joint)
+  double seconds = 20.0;           // window of the mean forward velocity, s
+  double path_length = 4.0;        // m along the path's axis (+x from the start)
+  double max_seconds = 60.0;       // an episode that has not covered the path by then ends, s
+  double max_lateral_drift = 0.5;  // m off the path's axis; beyond it the robot is put back on the path
+  bool report_finish_time = true;  // off where the paper reports velocity only (frozen joint)
   int seed = 1000;  // episode k draws its pushes and noise from seed + k, the same for every run compared
 };
 

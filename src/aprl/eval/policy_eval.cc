@@ -12,7 +12,8 @@
 namespace aprl {
 namespace {
 
-MeanStd Stats(const std::vector<EpisodeEval>& episodes, const std::function<double(const EpisodeEval&)>& value) {
+MeanStd Stats(const std::vector<EpisodeEval>& episodes,
+              const std::function<double(const EpisodeEval&)>& value) {
   MeanStd s;
   const double n = static_cast<double>(episodes.size());
   if (episodes.empty()) return s;
@@ -132,8 +133,8 @@ std::string Table(const PolicyEval& eval) {
     const EpisodeEval& e = eval.episodes[k];
     char time[32] = "";
     if (finish) std::snprintf(time, sizeof(time), "%.2f%s", e.finish_time_s, e.finished ? "" : " (cap)");
-    std::snprintf(line, sizeof(line), "%-8zu %14.3f %14s %8lld %8lld %10.2f\n", k, e.forward_velocity_mps, time,
-                  static_cast<long long>(e.falls), static_cast<long long>(e.drifts), e.progress_m);
+    std::snprintf(line, sizeof(line), "%-8zu %14.3f %14s %8lld %8lld %10.2f\n", k, e.forward_velocity_mps,
+                  time, static_cast<long long>(e.falls), static_cast<long long>(e.drifts), e.progress_m);
     out += line;
   }
   return out + "mean ± std: " + Summary(eval) + "\n";
@@ -149,7 +150,8 @@ std::string Summary(const PolicyEval& eval) {
                   eval.settings.path_length);
     out += text;
   }
-  std::snprintf(text, sizeof(text), ", falls %.2f ± %.2f over %zu episodes", f.mean, f.std, eval.episodes.size());
+  std::snprintf(text, sizeof(text), ", falls %.2f ± %.2f over %zu episodes", f.mean, f.std,
+                eval.episodes.size());
   return out + text;
 }
 

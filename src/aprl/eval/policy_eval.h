@@ -6,10 +6,9 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "aprl/agent/droq_agent.h"
 #include "aprl/train/config.h"
@@ -22,9 +21,9 @@ struct EpisodeEval {
   double finish_time_s = 0;         // time to cover the path; eval.max_seconds when not finished
   double progress_m = 0;            // along the path at the end of the velocity window
   int64_t falls = 0;
-  int64_t drifts = 0;               // put back on the path after drifting off it
-  int64_t sim_warnings = 0;         // MuJoCo instabilities (put back, not counted as falls)
-  double seconds = 0;               // simulated length of the episode
+  int64_t drifts = 0;        // put back on the path after drifting off it
+  int64_t sim_warnings = 0;  // MuJoCo instabilities (put back, not counted as falls)
+  double seconds = 0;        // simulated length of the episode
 };
 
 struct MeanStd {

@@ -14,13 +14,15 @@ constexpr int kMaxGeoms = 2000;  // scene capacity; the grass scene has about 23
 
 }  // namespace
 
-OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height, const CameraSettings& camera)
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height,
+                                     const CameraSettings& camera)
     : model_(model), width_(width), height_(height) {
   const int max_width = model->vis.global.offwidth, max_height = model->vis.global.offheight;
   if (width < 16 || height < 16 || width > max_width || height > max_height) {
     throw InputError("video size " + std::to_string(width) + "x" + std::to_string(height) +
-                     " must be at least 16x16 and fit the scene's offscreen buffer " + std::to_string(max_width) +
-                     "x" + std::to_string(max_height) + " (<visual><global offwidth offheight>)");
+                     " must be at least 16x16 and fit the scene's offscreen buffer " +
+                     std::to_string(max_width) + "x" + std::to_string(max_height) +
+                     " (<visual><global offwidth offheight>)");
   }
   OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (context == nullptr) throw InputError("cannot create an OSMesa context (is libosmesa6 installed?)");

@@ -11,9 +11,9 @@
 namespace aprl {
 
 struct CameraSettings {
-  double distance = 1.6;    // m from the tracked body
-  double azimuth = 130.0;   // deg, 90 looks along +y (from the robot's right side)
-  double elevation = -20.0; // deg, negative looks down
+  double distance = 1.6;     // m from the tracked body
+  double azimuth = 130.0;    // deg, 90 looks along +y (from the robot's right side)
+  double elevation = -20.0;  // deg, negative looks down
 };
 
 class OffscreenRenderer {

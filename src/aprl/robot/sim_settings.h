@@ -36,7 +36,7 @@ struct SimSettings {
   // 1e-4 changes qacc by 2e-5 (relative, mean; 6e-4 max) and ends most solves after 1-2 iterations.
   double solver_tolerance = 1e-4;
   // The grass scenario's ground (robot/terrain.h); other scenes have no terrain elements and ignore these.
-  int terrain_seed = 0;               // heights and patch frictions; fixed, so every run meets the same ground
+  int terrain_seed = 0;  // heights and patch frictions; fixed, so every run meets the same ground
   double terrain_friction_min = 0.5;  // patch sliding friction is uniform in [min, max]
   double terrain_friction_max = 1.0;
 };

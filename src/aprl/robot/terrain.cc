@@ -27,8 +27,12 @@ double Smooth(double t) { return t * t * (3 - 2 * t); }
 class ValueNoise {
  public:
   ValueNoise(double x0, double y0, double x1, double y1, double cell, Rng& rng)
-      : x0_(x0), y0_(y0), cell_(cell), nx_(static_cast<int>(std::ceil((x1 - x0) / cell)) + 2),
-        ny_(static_cast<int>(std::ceil((y1 - y0) / cell)) + 2), values_(static_cast<size_t>(nx_) * ny_) {
+      : x0_(x0),
+        y0_(y0),
+        cell_(cell),
+        nx_(static_cast<int>(std::ceil((x1 - x0) / cell)) + 2),
+        ny_(static_cast<int>(std::ceil((y1 - y0) / cell)) + 2),
+        values_(static_cast<size_t>(nx_) * ny_) {
     for (double& v : values_) v = rng.Uniform();
   }
 
@@ -60,7 +64,8 @@ int GenerateTerrain(mjModel* m, const TerrainSettings& settings) {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   for (int g = 0; g < m->ngeom; ++g) {
     const int h = m->geom_dataid[g];
-    if (m->geom_type[g] != mjGEOM_HFIELD || h < 0 || !HasPrefix(mj_id2name(m, mjOBJ_HFIELD, h), kFieldPrefix)) {
+    if (m->geom_type[g] != mjGEOM_HFIELD || h < 0 ||
+        !HasPrefix(mj_id2name(m, mjOBJ_HFIELD, h), kFieldPrefix)) {
       continue;
     }
     fields.push_back({g, h});

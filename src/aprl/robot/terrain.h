@@ -10,8 +10,8 @@
 namespace aprl {
 
 struct TerrainSettings {
-  uint64_t seed = 0;           // the same seed gives the same ground, whatever the run's seed
-  double friction_min = 0.5;   // sliding friction of the patches is uniform in [min, max]
+  uint64_t seed = 0;          // the same seed gives the same ground, whatever the run's seed
+  double friction_min = 0.5;  // sliding friction of the patches is uniform in [min, max]
   double friction_max = 1.0;
 };
 

@@ -100,7 +100,8 @@ void AddAgentKeys(ConfigSchema& s, AgentSettings& c) {
 
 void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
   s.AddString("limits.mode", &c.mode, {"soft", "hard", "box", "none"},
-              "soft (actor penalty at A), hard (clip at ±A), box (policy range spans nominal ± restricted_range), none");
+              "soft (actor penalty at A), hard (clip at ±A), box (policy range spans nominal ± "
+              "restricted_range), none");
   s.AddDouble("limits.start", &c.start, 0.0, 1.0, "A_start, the soft limit when growth begins, in (0, 1]");
   s.AddDouble("limits.end", &c.end, 0.0, 1.0, "A_end, the soft limit when growth is complete, in (0, 1]");
   s.AddInt("limits.growth_steps", &c.growth_steps, 1, std::numeric_limits<int>::max(),
@@ -140,8 +141,8 @@ void ValidateLimits(const Config& config) {
     throw InputError("limits.end = " + std::to_string(l.end) + " must be above 0 (default 0.6)");
   }
   if (l.start > l.end) {
-    throw InputError("limits.start = " + std::to_string(l.start) + " exceeds limits.end = " +
-                     std::to_string(l.end) +
+    throw InputError("limits.start = " + std::to_string(l.start) +
+                     " exceeds limits.end = " + std::to_string(l.end) +
                      ": the soft limit grows from start to end; swap or equalise them");
   }
   if (l.min_restart > l.start) {
@@ -214,7 +215,8 @@ ConfigSchema BuildSchema(Config& config) {
 
 void ApplyConfigFile(const std::filesystem::path& path, Config& config) {
   if (!std::filesystem::is_regular_file(path)) {
-    throw InputError("config file " + path.string() + " does not exist (pass --config with a TOML file, "
+    throw InputError("config file " + path.string() +
+                     " does not exist (pass --config with a TOML file, "
                      "for example configs/aprl.toml)");
   }
   toml::table document;
@@ -231,7 +233,8 @@ Config LoadConfig(const std::filesystem::path& path, const std::vector<std::stri
   return LoadConfigLayers(path.empty() ? std::vector<std::filesystem::path>{} : std::vector{path}, overrides);
 }
 
-Config LoadConfigLayers(const std::vector<std::filesystem::path>& files, const std::vector<std::string>& overrides) {
+Config LoadConfigLayers(const std::vector<std::filesystem::path>& files,
+                        const std::vector<std::string>& overrides) {
   Config config;
   for (const std::filesystem::path& path : files) ApplyConfigFile(path, config);
   const ConfigSchema schema = BuildSchema(config);
@@ -274,8 +277,8 @@ void ValidateConfig(const Config& config) {
   }
   ValidateLimits(config);
   if (config.eval.max_seconds < config.eval.seconds) {
-    throw InputError("eval.max_seconds = " + std::to_string(config.eval.max_seconds) + " is below eval.seconds = " +
-                     std::to_string(config.eval.seconds) +
+    throw InputError("eval.max_seconds = " + std::to_string(config.eval.max_seconds) +
+                     " is below eval.seconds = " + std::to_string(config.eval.seconds) +
                      ": an episode lasts at least the velocity window; raise eval.max_seconds (default 60)");
   }
   if (config.sim.terrain_friction_min > config.sim.terrain_friction_max) {
@@ -288,7 +291,9 @@ std::string ConfigToToml(const Config& config) {
   return BuildSchema(copy).ToToml();
 }
 
-std::filesystem::path DefaultConfigPath() { return std::filesystem::path(APRL_SOURCE_DIR) / "configs/aprl.toml"; }
+std::filesystem::path DefaultConfigPath() {
+  return std::filesystem::path(APRL_SOURCE_DIR) / "configs/aprl.toml";
+}
 
 std::filesystem::path ResolveDataPath(const std::string& path) {
   const std::filesystem::path p(path);

@@ -43,7 +43,8 @@ ConfigSchema BuildSchema(Config& config);
 // Throws InputError naming the file or override, the key and the allowed values.
 Config LoadConfig(const std::filesystem::path& path, const std::vector<std::string>& overrides);
 // The same with several files applied in order (a preset, then a scenario), then the overrides.
-Config LoadConfigLayers(const std::vector<std::filesystem::path>& files, const std::vector<std::string>& overrides);
+Config LoadConfigLayers(const std::vector<std::filesystem::path>& files,
+                        const std::vector<std::string>& overrides);
 // Applies the keys of the TOML file at `path` to `config` (keys it lacks keep their values); InputError
 // naming the file on a missing file, bad syntax, unknown key or bad value. Does not validate relations.
 void ApplyConfigFile(const std::filesystem::path& path, Config& config);

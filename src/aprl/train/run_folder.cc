@@ -9,8 +9,8 @@
 namespace aprl {
 namespace {
 
-constexpr const char* kRunFiles[] = {kRunConfigFile, kMetricsFile, kSummaryFile, "checkpoints", kFinalFolder,
-                                     kEvalFolder,    kVideoFolder};
+constexpr const char* kRunFiles[] = {kRunConfigFile, kMetricsFile, kSummaryFile, "checkpoints",
+                                     kFinalFolder,   kEvalFolder,  kVideoFolder};
 
 bool HoldsRun(const std::filesystem::path& dir) {
   for (const char* name : kRunFiles) {
@@ -31,8 +31,9 @@ std::filesystem::path DefaultRunFolder(const std::filesystem::path& config_path,
 void CreateRunFolder(const std::filesystem::path& dir, const Config& config, bool force) {
   if (HoldsRun(dir)) {
     if (!force) {
-      throw InputError("run folder " + dir.string() + " already holds a run; continue it with `aprl resume --run " +
-                       dir.string() + "`, choose another --out, or pass --force to replace it");
+      throw InputError("run folder " + dir.string() +
+                       " already holds a run; continue it with `aprl resume --run " + dir.string() +
+                       "`, choose another --out, or pass --force to replace it");
     }
     for (const char* name : kRunFiles) std::filesystem::remove_all(dir / name);
   }
@@ -43,8 +44,8 @@ void CreateRunFolder(const std::filesystem::path& dir, const Config& config, boo
 }
 
 void WriteRunConfig(const std::filesystem::path& dir, const Config& config) {
-  const std::string text = "# Resolved config of this run: `aprl train --config " + (dir / kRunConfigFile).string() +
-                           "` repeats it.\n\n" + ConfigToToml(config);
+  const std::string text = "# Resolved config of this run: `aprl train --config " +
+                           (dir / kRunConfigFile).string() + "` repeats it.\n\n" + ConfigToToml(config);
   WriteFileAtomically(dir / kRunConfigFile, std::as_bytes(std::span(text.data(), text.size())));
 }
 
@@ -62,13 +63,14 @@ void WriteEvalResult(const std::filesystem::path& dir, const std::string& name, 
   std::filesystem::create_directories(dir / kEvalFolder, error);
   if (error) throw InputError("cannot create " + (dir / kEvalFolder).string() + ": " + error.message());
   const std::string text = value.dump(2) + "\n";
-  WriteFileAtomically(dir / kEvalFolder / (name + ".json"), std::as_bytes(std::span(text.data(), text.size())));
+  WriteFileAtomically(dir / kEvalFolder / (name + ".json"),
+                      std::as_bytes(std::span(text.data(), text.size())));
 }
 
 Config LoadRunConfig(const std::filesystem::path& dir, const std::vector<std::string>& overrides) {
   if (!std::filesystem::is_regular_file(dir / kRunConfigFile)) {
-    throw InputError(dir.string() + " is not a run folder (no " + kRunConfigFile + "); pass the folder that " +
-                     "`aprl train --out` wrote");
+    throw InputError(dir.string() + " is not a run folder (no " + kRunConfigFile +
+                     "); pass the folder that " + "`aprl train --out` wrote");
   }
   return LoadConfig(dir / kRunConfigFile, overrides);
 }

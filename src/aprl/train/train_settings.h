@@ -1,5 +1,6 @@
 // Settings of the synchronous trainer: run length, warm-up with random actions, logging and checkpoints.
-// Defaults are the released code's (spec §6.6, §6.9) and the (log every 1 000, checkpoint every 5 000).
+// Defaults are the released code's (spec §6.6, §6.9) and the (log every 1 000, checkpoint every 5
+// 000).
 #pragma once
 
 namespace aprl {
@@ -12,7 +13,7 @@ struct TrainSettings {
   int checkpoint_every = 5000;    // steps between checkpoints (also on SIGINT / SIGTERM and at the end)
   int keep_checkpoints = 2;       // newest checkpoints kept
   double eval_seconds = 20.0;     // deterministic evaluation at the end of the run; 0 = none
-  int video_every = 0;         // steps between video clips of the deterministic policy (run/videos/); 0 = none
+  int video_every = 0;  // steps between video clips of the deterministic policy (run/videos/); 0 = none
   double video_seconds = 5.0;  // simulated length of each clip, s
 };
 

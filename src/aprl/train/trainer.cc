@@ -331,8 +331,8 @@ void Trainer::LoadCheckpoint(const std::filesystem::path& checkpoint, bool envir
   buffer_ = ReplayBuffer::Load(checkpoint / kReplayFile);
   if (safety_) LoadSafetyCritic(safety_->critic, checkpoint / kSafetyFile);
   RestoreStateJson(state, state_path.string(), environment);
-  log_((environment ? "resumed from " : "continuing the learning state of ") + checkpoint.string() + " at step " +
-       std::to_string(counters_.step));
+  log_((environment ? "resumed from " : "continuing the learning state of ") + checkpoint.string() +
+       " at step " + std::to_string(counters_.step));
 }
 
 void Trainer::Finish() {
