@@ -332,7 +332,9 @@ TEST_F(MujocoGo1Test, SameSeedGivesBitIdenticalTrajectoriesAndOtherSeedsDiffer) 
     const JointVector target = RandomTarget(rng);
     all_identical &= BitIdentical(a.Act(target), b.Act(target));
     if (i < 30) c.Act(target);
-    if (i == 29) EXPECT_FALSE(SameSimulation(a, c));  // the push direction differs from step 22 on
+    if (i == 29) {
+      EXPECT_FALSE(SameSimulation(a, c));  // the push direction differs from step 22 on
+    }
   }
   EXPECT_TRUE(all_identical);
   EXPECT_TRUE(SameSimulation(a, b));

@@ -98,9 +98,17 @@ int GenerateTerrain(mjModel* m, const TerrainSettings& settings) {
     }
   }
   for (int g = 0; g < m->ngeom; ++g) {
-    if (HasPrefix(mj_id2name(m, mjOBJ_GEOM, g), kPatchPrefix)) {
-      m->geom_friction[3 * g] = rng.Uniform(settings.friction_min, settings.friction_max);
-    }
+    if (!HasPrefix(mj_id2name(m, mjOBJ_GEOM, g), kPatchPrefix)) continue;
+    const double friction = rng.Uniform(settings.friction_min, settings.friction_max);
+    m->geom_friction[3 * g] = friction;
+    // greener where it grips more, so a video shows the patches
+    const double grip = settings.friction_max > settings.friction_min
+                            ? (friction - settings.friction_min) / (settings.friction_max - settings.friction_min)
+                            : 1.0;
+    const float shade[4] = {static_cast<float>(0.45 - 0.25 * grip), static_cast<float>(0.55 - 0.1 * grip),
+                            static_cast<float>(0.2 - 0.08 * grip), 1.0f};
+    m->geom_matid[g] = -1;
+    std::copy(shade, shade + 4, m->geom_rgba + 4 * g);
   }
   return static_cast<int>(fields.size());
 }
