@@ -1,6 +1,10 @@
 #!/usr/bin/env python3
 """Writes assets/go1/scene_grass.xml: the grass area as a grid of 1 m height-field tiles.
 
+Resolution: a foot on a height field touches every prism under it and MuJoCo 2.2.2 makes a contact for
+each, so the sample spacing sets the contact count and the step's cost: at 5 cm, 48 contacts on average
+under random targets (7 on flat ground) and 2.0x real time; at 10 cm, 4.1x (flat: 25.7x, same load).
+
 MuJoCo gives each geom one friction, so friction that varies across patches needs one geom per patch; each
 tile has its own height field so the bumps do not repeat. The tiles declare only their size and resolution:
 MujocoGo1 fills the heights and the patch frictions from sim.terrain_seed when it loads the scene
@@ -10,7 +14,7 @@ MujocoGo1 fills the heights and the patch frictions from sim.terrain_seed when i
 X_RANGE = (-2, 18)   # m; the evaluation path runs along +x from the origin
 Y_RANGE = (-5, 5)    # m
 TILE = 1.0           # m, one friction patch
-POINTS = 21          # height samples per tile side (5 cm apart); tile borders share their samples
+POINTS = 11          # height samples per tile side (10 cm apart); tile borders share their samples
 MAX_HEIGHT = 0.04    # m, the highest bump (the field spans 0 to this)
 BASE = 0.5           # m of solid ground under a tile, so the reset's height search starts inside it
 # Contact like the feet's own (go1.xml), so only friction and shape differ from flat ground; priority 2

@@ -12,8 +12,9 @@ namespace {
 
 constexpr std::string_view kFieldPrefix = "terrain_";
 constexpr std::string_view kPatchPrefix = "terrain_patch_";
-// Two octaves of value noise: tussocks about half a metre apart with finer unevenness on top.
-constexpr double kCoarseCell = 0.5, kFineCell = 0.15;  // m
+// Two octaves of value noise: tussocks about half a metre apart with finer unevenness on top (no finer
+// than the scene's 10 cm samples can show).
+constexpr double kCoarseCell = 0.5, kFineCell = 0.3;  // m
 constexpr double kCoarseShare = 0.65;
 constexpr double kEdgeFade = 0.5;  // m
 
