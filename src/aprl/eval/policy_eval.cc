@@ -5,9 +5,7 @@
 #include <cstdio>
 #include <functional>
 
-#include "aprl/robot/mujoco_go1.h"
-#include "aprl/task/go1_walk_task.h"
-#include "aprl/train/run_action_limits.h"
+#include "aprl/eval/eval_environment.h"
 
 namespace aprl {
 namespace {
@@ -27,23 +25,18 @@ MeanStd Stats(const std::vector<EpisodeEval>& episodes,
 
 EpisodeEval RunEpisode(const Config& config, DroqAgent& agent, uint64_t seed) {
   const EvalSettings& settings = config.eval;
-  SimSettings sim = config.sim;
-  sim.scene = ResolveDataPath(sim.scene).string();
-  TaskSettings task_settings = config.task;
-  task_settings.max_episode_steps = 0;  // the protocol decides when an episode ends
-  MujocoGo1 robot(sim, config.robot, seed);
-  Go1WalkTask task(robot, task_settings, config.reward, config.robot.control_dt, seed);
-  const ActionLimits limits = RunActionLimits(config.limits, task.action_pipeline().rescale());
+  EvalEnvironment env(config, seed);
+  MujocoGo1& robot = env.robot;
   const double dt = config.robot.control_dt;
   const int64_t window = std::llround(settings.seconds / dt);
   const int64_t cap = std::max<int64_t>(window, std::llround(settings.max_seconds / dt));
 
   EpisodeEval e;
   double velocity_sum = 0;
-  Eigen::VectorXf observation = task.Reset();
+  Eigen::VectorXf observation = env.task.Reset();
   int64_t step = 0;
   while (step < cap && (step < window || (settings.report_finish_time && !e.finished))) {
-    const StepResult result = task.Step(limits.Executed(agent.DeterministicAction(observation)));
+    const StepResult result = env.Step(agent, observation);
     ++step;
     if (step <= window) velocity_sum += result.diagnostics.forward_velocity;
     const Eigen::Vector3d trunk = robot.trunk_position();
@@ -59,7 +52,7 @@ EpisodeEval RunEpisode(const Config& config, DroqAgent& agent, uint64_t seed) {
       e.sim_warnings += unstable ? 1 : 0;
       e.drifts += (drifted && !result.terminated && !unstable) ? 1 : 0;
       robot.set_start_position(trunk.x(), 0.0);
-      observation = task.Reset();
+      observation = env.task.Reset();
     } else {
       observation = result.observation;
     }

@@ -3,22 +3,14 @@
 #include <cmath>
 
 #include "aprl/core/video_writer.h"
-#include "aprl/robot/mujoco_go1.h"
-#include "aprl/task/go1_walk_task.h"
-#include "aprl/train/run_action_limits.h"
+#include "aprl/eval/eval_environment.h"
 
 namespace aprl {
 
 int64_t RecordPolicyVideo(const Config& config, DroqAgent& agent, const VideoSettings& video,
                           const std::filesystem::path& path) {
-  SimSettings sim = config.sim;
-  sim.scene = ResolveDataPath(sim.scene).string();
-  TaskSettings task_settings = config.task;
-  task_settings.max_episode_steps = 0;
-  const uint64_t seed = static_cast<uint64_t>(config.eval.seed);
-  MujocoGo1 robot(sim, config.robot, seed);
-  Go1WalkTask task(robot, task_settings, config.reward, config.robot.control_dt, seed);
-  const ActionLimits limits = RunActionLimits(config.limits, task.action_pipeline().rescale());
+  EvalEnvironment env(config, static_cast<uint64_t>(config.eval.seed));
+  MujocoGo1& robot = env.robot;
   OffscreenRenderer renderer(robot.model(), video.width, video.height, video.camera);
   VideoWriter writer(path, video.width, video.height, video.fps);
   const int trunk = mj_name2id(robot.model(), mjOBJ_BODY, "trunk");
@@ -32,15 +24,15 @@ int64_t RecordPolicyVideo(const Config& config, DroqAgent& agent, const VideoSet
       writer.Write(renderer.Render(robot.data(), trunk));
     }
   };
-  Eigen::VectorXf observation = task.Reset();
+  Eigen::VectorXf observation = env.task.Reset();
   draw_due_frames();
   robot.set_substep_hook(draw_due_frames);
   while (writer.frames() < frames) {
-    const StepResult result = task.Step(limits.Executed(agent.DeterministicAction(observation)));
+    const StepResult result = env.Step(agent, observation);
     observation = result.observation;
     if (result.terminated || !robot.TakeWarnings().empty()) {
       elapsed_before_episode += robot.data()->time;
-      observation = task.Reset();
+      observation = env.task.Reset();
     }
   }
   robot.set_substep_hook(nullptr);
