@@ -38,6 +38,11 @@ nlohmann::json ReadJson(const fs::path& path) {
   return nlohmann::json::parse(in);
 }
 
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 // Every file of a folder with its size and modification time.
 std::map<std::string, std::pair<uintmax_t, fs::file_time_type>> Listing(const fs::path& dir) {
   std::map<std::string, std::pair<uintmax_t, fs::file_time_type>> files;
@@ -89,9 +94,7 @@ TEST(ScenarioCommandsTest, FinetuneContinuesInANewFolderAndLeavesTheOriginalUnto
   EXPECT_EQ(ReadJson(out / "summary.json").at("steps"), 150);
   EXPECT_EQ(ReadJson(out / "eval" / "grass.json").at("scenario"), "grass");
   EXPECT_EQ(ReadJson(out / "eval" / "grass_before.json").at("episodes").size(), 2u);
-  std::ifstream config(out / "config.toml");
-  const std::string text((std::istreambuf_iterator<char>(config)), std::istreambuf_iterator<char>());
-  EXPECT_THAT(text, HasSubstr("scene_grass.xml"));
+  EXPECT_THAT(ReadText(out / "config.toml"), HasSubstr("scene_grass.xml"));
   // the learning curve continues the source's: its rows, then the fine-tuning's
   std::ifstream metrics(out / "metrics.csv");
   std::string line, last;
@@ -143,7 +146,9 @@ int ProbedFrameCount(const fs::path& video) {
 }
 
 TEST(ScenarioCommandsTest, RenderWritesAVideoWithTheExpectedFramesAndTrainingSavesClips) {
-  const fs::path dir = TinyRun("render_run", " --video-every 60 --set train.video_seconds=0.5");
+  const fs::path dir =
+      TinyRun("render_run", " --scenario mattress --video-every 60 --set train.video_seconds=0.5");
+  EXPECT_THAT(ReadText(dir / "config.toml"), HasSubstr("scene = 'assets/go1/scene_mattress.xml'"));
   EXPECT_TRUE(fs::exists(dir / "videos" / "step_60.mp4"));
   EXPECT_EQ(ProbedFrameCount(dir / "videos" / "step_120.mp4"), 15);
 
