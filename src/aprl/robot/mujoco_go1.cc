@@ -120,7 +120,9 @@ MujocoGo1::MujocoGo1(const SimSettings& sim, const RobotSettings& robot, uint64_
     torque_limit_[j] = robot_.actuator_torque_limit[j % 3] * robot_.power_protect_factor;
   }
   if (!(sim_.terrain_friction_min > 0 && sim_.terrain_friction_min <= sim_.terrain_friction_max)) {
-    throw InputError("sim.terrain_friction_min must be above 0 and at most sim.terrain_friction_max");
+    throw InputError("sim.terrain_friction_min = " + std::to_string(sim_.terrain_friction_min) +
+                     " must be above 0 and at most sim.terrain_friction_max = " +
+                     std::to_string(sim_.terrain_friction_max) + "; swap or change them");
   }
   GenerateTerrain(model_.get(), {static_cast<uint64_t>(sim_.terrain_seed), sim_.terrain_friction_min,
                                  sim_.terrain_friction_max});

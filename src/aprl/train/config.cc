@@ -281,9 +281,6 @@ void ValidateConfig(const Config& config) {
                      " is below eval.seconds = " + std::to_string(config.eval.seconds) +
                      ": an episode lasts at least the velocity window; raise eval.max_seconds (default 60)");
   }
-  if (config.sim.terrain_friction_min > config.sim.terrain_friction_max) {
-    throw InputError("sim.terrain_friction_min exceeds sim.terrain_friction_max; swap them");
-  }
 }
 
 std::string ConfigToToml(const Config& config) {
