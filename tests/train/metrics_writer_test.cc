@@ -1,14 +1,14 @@
 #include "aprl/train/metrics_writer.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <bit>
 #include <charconv>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <sstream>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "aprl/core/error.h"
 
@@ -239,6 +239,16 @@ TEST(ProgressLineTest, FinishWithoutALineWritesNothing) {
   testing::internal::CaptureStderr();
   ProgressLine(true).Finish();
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
+TEST(MetricsWriterTest, HasColumnsComparesTheWholeHeader) {
+  const fs::path path = FreshPath();
+  EXPECT_FALSE(MetricsWriter::HasColumns(path, {"step", "falls"}));  // no file
+  { MetricsWriter writer(path, {"step", "falls"}); }
+  EXPECT_TRUE(MetricsWriter::HasColumns(path, {"step", "falls"}));
+  EXPECT_FALSE(MetricsWriter::HasColumns(path, {"step"}));
+  EXPECT_FALSE(MetricsWriter::HasColumns(path, {"step", "falls", "shrinks"}));
+  EXPECT_FALSE(MetricsWriter::HasColumns(path, {"step", "episodes"}));
 }
 
 }  // namespace

@@ -35,8 +35,7 @@ void AddEvalCommand(CLI::App& app) {
   command->callback([o] {
     Config config = RunConfigInScenario(o->run, o->scenario);
     if (o->episodes > 0) config.eval.episodes = o->episodes;
-    if (o->seconds > 0) config.eval.seconds = o->seconds;
-    config.eval.max_seconds = std::max(config.eval.max_seconds, config.eval.seconds);
+    if (o->seconds > 0) config.eval.set_window(o->seconds);
     const std::unique_ptr<DroqAgent> agent = LoadTrainedAgent(o->run, config);
     const PolicyEval eval = EvaluatePolicy(config, *agent, o->scenario);
     WriteEvalResult(o->run, o->scenario, ToJson(eval));

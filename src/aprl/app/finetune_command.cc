@@ -2,7 +2,6 @@
 // new run folder, with the evaluation protocol before and after. The original run is only read.
 #include <unistd.h>
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -12,6 +11,7 @@
 #include "aprl/eval/policy_eval.h"
 #include "aprl/train/checkpoint_store.h"
 #include "aprl/train/interval_metrics.h"
+#include "aprl/train/metrics_writer.h"
 #include "aprl/train/run_folder.h"
 #include "aprl/train/scenario.h"
 #include "aprl/train/trainer.h"
@@ -39,12 +39,8 @@ std::filesystem::path NewestCheckpoint(const std::filesystem::path& run) {
 // Copies the source's learning curve so the new run's metrics.csv continues it, when its columns are this
 // version's (a run from an older layout starts its curve at the fine-tuning).
 void CopyMetrics(const std::filesystem::path& from, const std::filesystem::path& to) {
-  std::ifstream in(from / kMetricsFile);
-  std::string header, expected;
-  if (!std::getline(in, header)) return;
-  for (const std::string& column : IntervalMetrics::Columns())
-    expected += (expected.empty() ? "" : ",") + column;
-  if (header != expected) {
+  if (!std::filesystem::exists(from / kMetricsFile)) return;
+  if (!MetricsWriter::HasColumns(from / kMetricsFile, IntervalMetrics::Columns())) {
     Log((from / kMetricsFile).string() +
         " has another column layout; the new metrics.csv starts at the fine-tuning");
     return;

@@ -39,8 +39,7 @@ void TrainToEnd(const Config& config, const std::filesystem::path& run_dir, Trai
   if (config.train.eval_seconds > 0) {
     // the protocol in the run's own scene, with the velocity window of train.eval_seconds
     Config eval_config = config;
-    eval_config.eval.seconds = config.train.eval_seconds;
-    eval_config.eval.max_seconds = std::max(config.eval.max_seconds, config.train.eval_seconds);
+    eval_config.eval.set_window(config.train.eval_seconds);
     const PolicyEval eval = EvaluatePolicy(eval_config, trainer.agent(), "training scene");
     AddToSummary(run_dir, "eval", ToJson(eval));
     Log("evaluation: " + Summary(eval));

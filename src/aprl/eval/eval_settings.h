@@ -2,6 +2,8 @@
 // episode the mean forward velocity over a window, the time to cover a fixed path, and the falls.
 #pragma once
 
+#include <algorithm>
+
 namespace aprl {
 
 struct EvalSettings {
@@ -12,6 +14,12 @@ struct EvalSettings {
   double max_lateral_drift = 0.5;  // m off the path's axis; beyond it the robot is put back on the path
   bool report_finish_time = true;  // off where the paper reports velocity only (frozen joint)
   int seed = 1000;  // episode k draws its pushes and noise from seed + k, the same for every run compared
+
+  // Sets the velocity window, lengthening the cap where it is shorter (an episode lasts at least the window).
+  void set_window(double window_seconds) {
+    seconds = window_seconds;
+    max_seconds = std::max(max_seconds, window_seconds);
+  }
 };
 
 }  // namespace aprl

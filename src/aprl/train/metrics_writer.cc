@@ -127,6 +127,12 @@ MetricsWriter::MetricsWriter(const fs::path& path, std::vector<std::string> colu
   }
 }
 
+bool MetricsWriter::HasColumns(const fs::path& path, const std::vector<std::string>& columns) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  return in && std::getline(in, line) && SplitCells(line) == columns;
+}
+
 void MetricsWriter::Write(const std::vector<double>& values) {
   if (values.size() != columns_.size()) {
     throw std::invalid_argument("MetricsWriter::Write: " + std::to_string(values.size()) + " values for " +

@@ -28,6 +28,8 @@ class MetricsWriter {
   // rewrites the rows after its checkpoint. A missing file is left missing. The file is replaced, so call
   // this before constructing the writer that appends to it.
   static void TruncateAfter(const std::filesystem::path& path, int64_t step);
+  // Whether the file at `path` exists and its header is exactly `columns` (a writer for them would append).
+  static bool HasColumns(const std::filesystem::path& path, const std::vector<std::string>& columns);
 
   const std::vector<std::string>& columns() const { return columns_; }
 
