@@ -106,7 +106,6 @@ int64_t Trainer::ResumeFromCheckpoint() {
 }
 
 int64_t Trainer::ContinueFrom(const std::filesystem::path& checkpoint) {
-  CheckpointStore::Verify(checkpoint);
   LoadCheckpoint(checkpoint, /*environment=*/false);
   MetricsWriter::TruncateAfter(run_dir_ / kMetricsFile, counters_.step);
   SaveCheckpoint();

@@ -44,7 +44,8 @@ class Trainer {
   int64_t ResumeFromCheckpoint();
   // Fine-tuning: takes the learning state of another run's `checkpoint` (networks, optimisers, replay
   // buffer, limit state, counters) into this trainer's own environment, where the robot starts a fresh
-  // episode, and saves it as this run's first checkpoint so the run resumes like any other. Returns the step.
+  // episode, and saves it as this run's first checkpoint so the run resumes like any other. `checkpoint`
+  // must have been checked (CheckpointStore::LatestValid or Verify), as for a resume. Returns the step.
   int64_t ContinueFrom(const std::filesystem::path& checkpoint);
   // Called after every environment step with the new step count (e.g. to record a video clip).
   void set_step_hook(std::function<void(int64_t)> hook) { step_hook_ = std::move(hook); }
