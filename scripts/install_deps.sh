@@ -15,6 +15,8 @@ packages=(
   python3 python3-numpy python3-torch   # bench/compare/droq_torch.py
   libopenblas0-pthread     # the BLAS Debian's torch should run on (the reference BLAS is ~20x slower)
   libosmesa6-dev ffmpeg    # videos: offscreen software OpenGL for MuJoCo, H.264 encoding (and ffprobe in tests)
+  python3-matplotlib       # aprl report: tools/plot_runs.py
+  slurm-wlm munge          # aprl sweep --slurm, and the single-node Slurm of its test
 )
 
 missing=()

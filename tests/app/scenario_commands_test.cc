@@ -16,19 +16,11 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-// Small layers, utd 2, the 5 ms physics step, short evaluations: seconds per command.
-constexpr char kSmall[] =
-    " --set agent.utd=2 --set agent.batch_size=32 --set 'agent.actor_hidden=[32,32]'"
-    " --set 'agent.critic_hidden=[32,32]' --set 'agent.dynamics_hidden=[32,32]' --set "
-    "agent.replay_capacity=1000"
-    " --set sim.physics_dt=0.005 --set train.start_training=40 --set train.checkpoint_every=60"
-    " --set train.log_every=20 --set train.eval_seconds=0 --set eval.episodes=2 --set eval.seconds=0.5"
-    " --set eval.max_seconds=1";
 
 fs::path TinyRun(const std::string& name, const std::string& extra = "") {
   const fs::path dir = fs::path(::testing::TempDir()) / name;
   fs::remove_all(dir);
-  const CommandRun run = RunAprl("train --steps 120 --out " + dir.string() + kSmall + extra);
+  const CommandRun run = RunAprl("train --steps 120 --out " + dir.string() + kSmallRun + extra);
   EXPECT_EQ(run.exit_code, 0) << run.err;
   return dir;
 }

@@ -14,5 +14,7 @@ void AddEvalCommand(CLI::App& app);
 void AddFinetuneCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddEnvCheckCommand(CLI::App& app);
+void AddSweepCommand(CLI::App& app);
+void AddReportCommand(CLI::App& app);
 
 }  // namespace aprl

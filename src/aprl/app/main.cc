@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   aprl::AddShowConfigCommand(app);
   aprl::AddBenchCommand(app);
   aprl::AddEnvCheckCommand(app);
+  aprl::AddSweepCommand(app);
+  aprl::AddReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

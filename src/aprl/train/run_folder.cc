@@ -50,21 +50,30 @@ void WriteRunConfig(const std::filesystem::path& dir, const Config& config) {
 }
 
 void AddToSummary(const std::filesystem::path& dir, const std::string& key, const nlohmann::json& value) {
-  nlohmann::json summary = nlohmann::json::object();
-  if (std::ifstream in(dir / kSummaryFile); in) summary = nlohmann::json::parse(in, nullptr, false);
-  if (summary.is_discarded()) summary = nlohmann::json::object();
+  nlohmann::json summary = ReadJsonFile(dir / kSummaryFile).value_or(nlohmann::json::object());
+  if (!summary.is_object()) summary = nlohmann::json::object();
   summary[key] = value;
-  const std::string text = summary.dump(2) + "\n";
-  WriteFileAtomically(dir / kSummaryFile, std::as_bytes(std::span(text.data(), text.size())));
+  WriteJsonFile(dir / kSummaryFile, summary);
 }
 
 void WriteEvalResult(const std::filesystem::path& dir, const std::string& name, const nlohmann::json& value) {
   std::error_code error;
   std::filesystem::create_directories(dir / kEvalFolder, error);
   if (error) throw InputError("cannot create " + (dir / kEvalFolder).string() + ": " + error.message());
+  WriteJsonFile(dir / kEvalFolder / (name + ".json"), value);
+}
+
+void WriteJsonFile(const std::filesystem::path& path, const nlohmann::json& value) {
   const std::string text = value.dump(2) + "\n";
-  WriteFileAtomically(dir / kEvalFolder / (name + ".json"),
-                      std::as_bytes(std::span(text.data(), text.size())));
+  WriteFileAtomically(path, std::as_bytes(std::span(text.data(), text.size())));
+}
+
+std::optional<nlohmann::json> ReadJsonFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  nlohmann::json value = nlohmann::json::parse(in, nullptr, false);
+  if (value.is_discarded()) return std::nullopt;
+  return value;
 }
 
 Config LoadRunConfig(const std::filesystem::path& dir, const std::vector<std::string>& overrides) {

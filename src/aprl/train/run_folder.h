@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "aprl/train/config.h"
@@ -31,6 +32,10 @@ void WriteRunConfig(const std::filesystem::path& dir, const Config& config);
 void AddToSummary(const std::filesystem::path& dir, const std::string& key, const nlohmann::json& value);
 // Writes `value` to dir/eval/<name>.json (atomically), e.g. an evaluation in a scenario.
 void WriteEvalResult(const std::filesystem::path& dir, const std::string& name, const nlohmann::json& value);
+// Writes `value` as indented JSON to `path` in one atomic step.
+void WriteJsonFile(const std::filesystem::path& path, const nlohmann::json& value);
+// The JSON in `path`, or nullopt when the file is missing or not valid JSON.
+std::optional<nlohmann::json> ReadJsonFile(const std::filesystem::path& path);
 // The config a run was started with; InputError naming the folder when it is not a run.
 Config LoadRunConfig(const std::filesystem::path& dir, const std::vector<std::string>& overrides = {});
 
