@@ -49,7 +49,10 @@ def draw(name, methods, curves, out):
             low = [p[1] - p[2] for p in points]
             high = [p[1] + p[2] for p in points]
             color = colors[k % len(colors)]
-            (line,) = ax.plot(steps, mean, color=color, label=LABELS.get(method, method))
+            # returns are sparse (an episode ends only at a fall), so their points are marked
+            marker = "o" if metric == "episode_return" else None
+            (line,) = ax.plot(steps, mean, color=color, marker=marker, markersize=3,
+                              label=LABELS.get(method, method))
             line.set_gid(f"series-{metric}-{method}")
             ax.fill_between(steps, low, high, color=color, alpha=0.25, linewidth=0)
         ax.set_title(title)

@@ -34,11 +34,11 @@ int Count(const std::string& text, const std::string& what) {
 
 // A run of 10 logged rows (steps 1000..10000) with forward velocity v(k) for row k = 1..10.
 void MakeRun(const fs::path& dir, const std::string& preset, const std::function<double(int)>& velocity,
-             int falls, double wall_seconds) {
+             int falls, double wall_seconds, int rows = 10) {
   CreateRunFolder(dir, LoadConfig(ResolveDataPath("configs/" + preset + ".toml"), {}), false);
   std::ofstream csv(dir / kMetricsFile);
   csv << "step,falls,forward_velocity,episode_return,wall_s\n";
-  for (int k = 1; k <= 10; ++k) {
+  for (int k = 1; k <= rows; ++k) {
     csv << 1000 * k << "," << falls * k / 10 << "," << velocity(k) << "," << (k % 2 ? "nan" : std::to_string(10 * k))
         << "," << wall_seconds * k / 10 << "\n";
   }
@@ -176,6 +176,19 @@ TEST_F(ReportTest, WritesFiguresWithOneSeriesPerMethodAndTheTables) {
   EXPECT_EQ(Count(html, "src=\"data:image/png;base64,iVBORw0KGgo"), 2);
   EXPECT_THAT(html, HasSubstr("<td>3500 ± 500 (2/2)</td>"));
   EXPECT_THAT(Read(out / kCurvesFile), HasSubstr("aprl,forward_velocity,3000,0.28"));
+}
+
+TEST(ReportCurveTest, EndsAtTheShortestRunsLastStep) {
+  const fs::path root = fs::path(::testing::TempDir()) / ("report_curve_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  MakeRun(root / "aprl_s0", "aprl", [](int k) { return 0.1 * k; }, 10, 100);
+  MakeRun(root / "aprl_s1", "aprl", [](int k) { return 0.1 * k; }, 10, 100, 6);  // a run still going
+  const ReportData data = BuildReport(FindRuns({root}), ReportSettings{});
+  ASSERT_FALSE(data.curves.empty());
+  EXPECT_EQ(data.curves[0].steps.back(), 6000);
+  EXPECT_EQ(data.curves[0].values.back().n, 2);
+  EXPECT_EQ(data.methods[0].steps, 6000);
+  fs::remove_all(root);
 }
 
 TEST(ReportFiguresTest, AblationsOnlyWithAnAblatedMethod) {

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "aprl/core/error.h"
+#include "aprl/train/config.h"
 #include "aprl/train/metrics_table.h"
 #include "aprl/train/run_folder.h"
 #include "aprl/train/sweep.h"
@@ -64,6 +66,18 @@ std::vector<double> Finite(const std::vector<double>& values) {
   return finite;
 }
 
+// The mean forward velocity of an evaluation: {"forward_velocity_mps": {"mean": v}}, or a single-episode
+// {"mean_forward_velocity_mps": v} of runs from before the evaluation protocol.
+double EvalVelocity(const nlohmann::json& eval, const std::filesystem::path& file) {
+  try {
+    if (eval.contains("forward_velocity_mps")) return eval["forward_velocity_mps"]["mean"].get<double>();
+    if (eval.contains("mean_forward_velocity_mps")) return eval["mean_forward_velocity_mps"].get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string() + ": unexpected evaluation layout (" + e.what() + ")");
+  }
+  throw InputError(file.string() + ": the evaluation has no forward_velocity_mps.mean");
+}
+
 RunStats ReadRunStats(const ReportRun& run, const ReportSettings& settings) {
   const MetricsTable metrics = MetricsTable::Read(run.dir / kMetricsFile);
   const std::vector<double> steps = metrics.Column("step"), velocity = metrics.Column("forward_velocity");
@@ -81,9 +95,7 @@ RunStats ReadRunStats(const ReportRun& run, const ReportSettings& settings) {
   if (const auto summary = ReadJsonFile(run.dir / kSummaryFile)) {
     stats.falls = summary->value("falls", stats.falls);
     stats.wall_seconds = summary->value("wall_seconds", stats.wall_seconds);
-    if (summary->contains("eval")) {
-      stats.eval_velocity = (*summary)["eval"]["forward_velocity_mps"]["mean"].get<double>();
-    }
+    if (summary->contains("eval")) stats.eval_velocity = EvalVelocity((*summary)["eval"], run.dir / kSummaryFile);
   }
   return stats;
 }
@@ -111,19 +123,23 @@ MethodRow Aggregate(const std::string& method, const std::vector<RunStats>& runs
   return row;
 }
 
+// Up to the shortest run's last step, so that the mean never jumps where a seed's curve ends.
 Curve MethodCurve(const std::string& method, const std::string& metric, const std::vector<ReportRun>& runs) {
   std::map<int64_t, std::vector<double>> at_step;
+  double shortest = std::numeric_limits<double>::infinity();
   for (const auto& run : runs) {
     if (run.method != method) continue;
     const MetricsTable metrics = MetricsTable::Read(run.dir / kMetricsFile);
     if (!metrics.Has(metric)) continue;
     const std::vector<double> steps = metrics.Column("step"), values = metrics.Column(metric);
+    shortest = std::min(shortest, steps.empty() ? 0.0 : steps.back());
     for (size_t i = 0; i < steps.size(); ++i) {
       if (std::isfinite(values[i])) at_step[static_cast<int64_t>(steps[i])].push_back(values[i]);
     }
   }
   Curve curve{method, metric, {}, {}};
   for (const auto& [step, values] : at_step) {
+    if (step > shortest) break;
     curve.steps.push_back(step);
     curve.values.push_back(MeanAndStandardError(values));
   }
@@ -132,15 +148,24 @@ Curve MethodCurve(const std::string& method, const std::string& metric, const st
 
 struct Evaluation {
   std::optional<double> velocity, finish;
+  std::filesystem::file_time_type written;
 };
 
 Evaluation ReadEvaluation(const std::filesystem::path& path) {
   Evaluation e;
   const auto j = ReadJsonFile(path);
-  if (!j) throw InputError("cannot read evaluation " + path.string());
-  e.velocity = (*j)["forward_velocity_mps"]["mean"].get<double>();
-  if (j->contains("finish_time_s")) e.finish = (*j)["finish_time_s"]["mean"].get<double>();
+  if (!j || !j->is_object()) throw InputError("cannot read evaluation " + path.string());
+  e.velocity = EvalVelocity(*j, path);
+  const nlohmann::json finish = j->value("finish_time_s", nlohmann::json());  // null where not reported
+  if (finish.is_object() && finish["mean"].is_number()) e.finish = finish["mean"].get<double>();
+  e.written = std::filesystem::last_write_time(path);
   return e;
+}
+
+// Keeps the newest of two fine-tuning results of the same run and scenario (a repeated experiment).
+void KeepNewest(std::map<int, Evaluation>& by_seed, int seed, const Evaluation& e) {
+  const auto it = by_seed.find(seed);
+  if (it == by_seed.end() || it->second.written < e.written) by_seed[seed] = e;
 }
 
 // (method, scenario) → seed → evaluation; the training run's own evaluation is the "before" one when both exist.
@@ -155,7 +180,7 @@ void CollectEvaluations(const ReportRun& run, SeedEvaluations& before, SeedEvalu
     if (is_before) scenario.resize(scenario.size() - std::string(kBeforeSuffix).size());
     const Evaluation e = ReadEvaluation(entry.path());
     if (run.finetune && !is_before) {
-      after[{run.method, scenario}][run.seed] = e;
+      KeepNewest(after[{run.method, scenario}], run.seed, e);
     } else if (!run.finetune) {
       before[{run.method, scenario}][run.seed] = e;
     } else {
@@ -215,26 +240,17 @@ void CompareConfigs(const std::vector<std::string>& methods, ReportData& data) {
   std::map<std::string, std::map<std::string, std::string>> values;  // method → key → value
   std::set<std::string> keys;
   for (const auto& method : methods) {
-    const std::filesystem::path path = data.method_config.at(method);
-    toml::table table;
-    try {
-      table = toml::parse_file(path.string());
-    } catch (const toml::parse_error& e) {
-      throw InputError("cannot parse " + path.string() + ": " + std::string(e.description()));
-    }
-    Flatten(table, "", values[method]);
+    // the resolved config, so keys that a run from an older version lacks show their defaults
+    const std::filesystem::path dir = data.method_config.at(method).parent_path();
+    Flatten(toml::parse(ConfigToToml(LoadRunConfig(dir))), "", values[method]);
     for (const auto& [key, value] : values[method]) keys.insert(key);
   }
   for (const auto& key : keys) {
     if (kRunKeys.count(key)) continue;
     std::set<std::string> distinct;
-    for (const auto& method : methods) {
-      distinct.insert(values[method].count(key) ? values[method][key] : "-");
-    }
+    for (const auto& method : methods) distinct.insert(values[method][key]);
     if (distinct.size() < 2) continue;
-    for (const auto& method : methods) {
-      data.config_differences[key][method] = values[method].count(key) ? values[method][key] : "-";
-    }
+    for (const auto& method : methods) data.config_differences[key][method] = values[method][key];
   }
 }
 

@@ -187,7 +187,9 @@ void WriteReport(const ReportData& data, const ReportSettings& settings, const s
   ReportDocument doc;
   doc.Heading("aprl report", 1);
   doc.Paragraph(std::to_string(data.runs.size()) + " training runs of " + std::to_string(data.methods.size()) +
-                " methods. Curves: mean over seeds, shaded ± standard error (curves.csv holds the numbers).");
+                " methods. Curves: mean over seeds up to the shortest run's last step, shaded ± standard error "
+                "(curves.csv holds the numbers). Episode return is logged only where an episode ended, and "
+                "episodes end only at a fall, so its points are sparse and grow with the episode's length.");
   MethodTable(data, settings, doc);
   const auto groups = FigureGroups(Methods(data));
   for (const auto& [name, methods] : groups) {
