@@ -16,7 +16,6 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-
 fs::path TinyRun(const std::string& name, const std::string& extra = "") {
   const fs::path dir = fs::path(::testing::TempDir()) / name;
   fs::remove_all(dir);

@@ -88,11 +88,12 @@ TEST(SweepCommandTest, StoppedSweepResumesItsRunFromTheCheckpoint) {
   const fs::path dir = FreshDir("sweep_stop");
   const fs::path log = FreshDir("sweep_stop.log");
   ChildProcess sweep({"/bin/sh", "-c",
-                      "exec " + std::string(APRL_BINARY) + " sweep --methods aprl --seeds 3 --steps 1500 --out " +
-                          dir.string() + kSmallRun},
+                      "exec " + std::string(APRL_BINARY) +
+                          " sweep --methods aprl --seeds 3 --steps 1500 --out " + dir.string() + kSmallRun},
                      log);
   const fs::path checkpoint = dir / "aprl_s3" / "checkpoints" / "step_0000000060";
-  for (int i = 0; i < 600 && !fs::exists(checkpoint); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (int i = 0; i < 600 && !fs::exists(checkpoint); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ASSERT_TRUE(fs::exists(checkpoint)) << Read(log);
   sweep.Terminate();
   EXPECT_EQ(sweep.Wait(), 130) << Read(log);
@@ -144,7 +145,8 @@ class SingleNodeSlurm {
     if (started_) setenv("SLURM_CONF", (dir / "slurm.conf").c_str(), 1);
   }
   ~SingleNodeSlurm() {
-    const std::string command = std::string(APRL_SOURCE_DIR) + "/tests/testing/slurm_single_node.sh stop " + dir_.string();
+    const std::string command =
+        std::string(APRL_SOURCE_DIR) + "/tests/testing/slurm_single_node.sh stop " + dir_.string();
     std::system(command.c_str());
     unsetenv("SLURM_CONF");
   }

@@ -41,7 +41,8 @@ TEST(ChildProcessTest, LogIsAppendedAcrossStarts) {
 
 TEST(ChildProcessTest, PollWhileRunningThenTerminate) {
   const fs::path log = Log("child_term.log");
-  ChildProcess child({"/bin/sh", "-c", "trap 'echo stopping; exit 130' TERM; while true; do sleep 0.05; done"}, log);
+  ChildProcess child(
+      {"/bin/sh", "-c", "trap 'echo stopping; exit 130' TERM; while true; do sleep 0.05; done"}, log);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   EXPECT_FALSE(child.Poll().has_value());
   child.Terminate();

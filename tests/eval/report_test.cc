@@ -1,7 +1,6 @@
 // `aprl report`'s numbers and files from synthetic run folders whose statistics are known by construction.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <fstream>
@@ -39,8 +38,8 @@ void MakeRun(const fs::path& dir, const std::string& preset, const std::function
   std::ofstream csv(dir / kMetricsFile);
   csv << "step,falls,forward_velocity,episode_return,wall_s\n";
   for (int k = 1; k <= rows; ++k) {
-    csv << 1000 * k << "," << falls * k / 10 << "," << velocity(k) << "," << (k % 2 ? "nan" : std::to_string(10 * k))
-        << "," << wall_seconds * k / 10 << "\n";
+    csv << 1000 * k << "," << falls * k / 10 << "," << velocity(k) << ","
+        << (k % 2 ? "nan" : std::to_string(10 * k)) << "," << wall_seconds * k / 10 << "\n";
   }
   AddToSummary(dir, "steps", 10000);
   AddToSummary(dir, "falls", falls);
@@ -61,16 +60,20 @@ fs::path SyntheticRuns() {
   for (int s = 0; s < 2; ++s) {
     const fs::path aprl = root / ("aprl_s" + std::to_string(s));
     // reaches 0.3 m/s at row 4 (seed 0: 0.35) and row 3 (seed 1: 0.31); final rows 9, 10
-    MakeRun(aprl, "aprl", [s](int k) { return 0.1 * k + 0.06 * s - 0.05; }, 10 + 3 * s, 600 + 60 * s);
+    MakeRun(
+        aprl, "aprl", [s](int k) { return 0.1 * k + 0.06 * s - 0.05; }, 10 + 3 * s, 600 + 60 * s);
     AddToSummary(aprl, "eval", Evaluation(0.7 + 0.1 * s, 5));
     WriteEvalResult(aprl, "ramp", Evaluation(0.5 - 0.1 * s, 8 + 2 * s));
-    MakeRun(root / ("no_reg_s" + std::to_string(s)), "no_reg", [](int) { return 0.2; }, 50 + 10 * s, 900);
+    MakeRun(
+        root / ("no_reg_s" + std::to_string(s)), "no_reg", [](int) { return 0.2; }, 50 + 10 * s, 900);
     const fs::path ft = root / "ft" / ("aprl_s" + std::to_string(s) + "_ft_ramp");
-    MakeRun(ft, "aprl", [](int) { return 1.0; }, 99, 99);
+    MakeRun(
+        ft, "aprl", [](int) { return 1.0; }, 99, 99);
     WriteEvalResult(ft, "ramp_before", Evaluation(0.9, 1));  // the training run's own evaluation wins
     WriteEvalResult(ft, "ramp", Evaluation(0.6 - 0.1 * s, 7 + 2 * s));
   }
-  MakeRun(root / "non_adaptive_s0", "non_adaptive", [](int k) { return 0.1 * k; }, 30, 300);
+  MakeRun(
+      root / "non_adaptive_s0", "non_adaptive", [](int k) { return 0.1 * k; }, 30, 300);
   return root;
 }
 
@@ -154,10 +157,13 @@ TEST_F(ReportTest, WritesFiguresWithOneSeriesPerMethodAndTheTables) {
   const fs::path out = *root_ / "report";
   WriteReport(*data_, ReportSettings{}, out, PlotSettings{});
   const std::string md = Read(out / "report.md");
-  EXPECT_THAT(md, HasSubstr("| aprl | 2 | 10000 | 0.930 ± 0.030 | 0.750 ± 0.050 | 11.5 ± 1.5 | 3500 ± 500 (2/2) | "
-                            "10.5 ± 0.5 |"));
-  EXPECT_THAT(md, HasSubstr("| no_reg | 2 | 10000 | 0.200 ± 0.000 | - | 55.0 ± 5.0 | - (0/2) | 15.0 ± 0.0 |"));
-  EXPECT_THAT(md, HasSubstr("| aprl | ramp | 0.450 ± 0.050 | 0.550 ± 0.050 | 9.00 ± 1.00 | 8.00 ± 1.00 | 2 |"));
+  EXPECT_THAT(
+      md, HasSubstr("| aprl | 2 | 10000 | 0.930 ± 0.030 | 0.750 ± 0.050 | 11.5 ± 1.5 | 3500 ± 500 (2/2) | "
+                    "10.5 ± 0.5 |"));
+  EXPECT_THAT(md,
+              HasSubstr("| no_reg | 2 | 10000 | 0.200 ± 0.000 | - | 55.0 ± 5.0 | - (0/2) | 15.0 ± 0.0 |"));
+  EXPECT_THAT(md,
+              HasSubstr("| aprl | ramp | 0.450 ± 0.050 | 0.550 ± 0.050 | 9.00 ± 1.00 | 8.00 ± 1.00 | 2 |"));
   EXPECT_THAT(md, HasSubstr("![Comparisons"));
 
   const std::string comparisons = Read(out / "comparisons.svg"), ablations = Read(out / "ablations.svg");
@@ -181,8 +187,10 @@ TEST_F(ReportTest, WritesFiguresWithOneSeriesPerMethodAndTheTables) {
 TEST(ReportCurveTest, EndsAtTheShortestRunsLastStep) {
   const fs::path root = fs::path(::testing::TempDir()) / ("report_curve_" + std::to_string(getpid()));
   fs::remove_all(root);
-  MakeRun(root / "aprl_s0", "aprl", [](int k) { return 0.1 * k; }, 10, 100);
-  MakeRun(root / "aprl_s1", "aprl", [](int k) { return 0.1 * k; }, 10, 100, 6);  // a run still going
+  MakeRun(
+      root / "aprl_s0", "aprl", [](int k) { return 0.1 * k; }, 10, 100);
+  MakeRun(
+      root / "aprl_s1", "aprl", [](int k) { return 0.1 * k; }, 10, 100, 6);  // a run still going
   const ReportData data = BuildReport(FindRuns({root}), ReportSettings{});
   ASSERT_FALSE(data.curves.empty());
   EXPECT_EQ(data.curves[0].steps.back(), 6000);

@@ -22,13 +22,16 @@ struct ReportOptions {
 
 void AddReportCommand(CLI::App& app) {
   auto o = std::make_shared<ReportOptions>();
-  CLI::App* command = app.add_subcommand("report", "Figures and tables of the paper's comparisons from run folders");
+  CLI::App* command =
+      app.add_subcommand("report", "Figures and tables of the paper's comparisons from run folders");
   command->add_option("--runs", o->runs, "folders holding run folders, e.g. sweeps/NAME or runs (repeatable)")
       ->required()
       ->take_all();
   command->add_option("--out", o->out, "report folder (default <first --runs>/report)");
   command->add_option("--methods", o->methods, "only these methods, in this order, e.g. aprl,restricted");
-  command->add_option("--velocity-target", o->velocity_target, "m/s of the 'steps to reach' column (default 0.3)")
+  command
+      ->add_option("--velocity-target", o->velocity_target,
+                   "m/s of the 'steps to reach' column (default 0.3)")
       ->check(CLI::PositiveNumber);
   command->callback([o] {
     ReportSettings settings;
@@ -36,10 +39,12 @@ void AddReportCommand(CLI::App& app) {
     if (!o->methods.empty()) settings.methods = ParseMethods(o->methods);
     std::vector<std::filesystem::path> roots(o->runs.begin(), o->runs.end());
     const ReportData data = BuildReport(FindRuns(roots), settings);
-    const std::filesystem::path out = o->out.empty() ? roots.front() / "report" : std::filesystem::path(o->out);
+    const std::filesystem::path out =
+        o->out.empty() ? roots.front() / "report" : std::filesystem::path(o->out);
     WriteReport(data, settings, out, PlotSettings{});
-    std::cout << "report of " << data.runs.size() << " runs (" << data.methods.size() << " methods): "
-              << (out / "report.md").string() << ", " << (out / "report.html").string() << "\n";
+    std::cout << "report of " << data.runs.size() << " runs (" << data.methods.size()
+              << " methods): " << (out / "report.md").string() << ", " << (out / "report.html").string()
+              << "\n";
   });
 }
 

@@ -91,7 +91,8 @@ void RunTask(const Sweep& sweep, int task) {
 Sweep CreateOrOpen(const SweepOptions& o) {
   if (o.methods.empty() && o.seeds.empty()) return Sweep::Open(o.out);
   if (o.methods.empty() || o.seeds.empty()) {
-    throw InputError("give both --methods and --seeds to start a sweep (or neither, to continue " + o.out + ")");
+    throw InputError("give both --methods and --seeds to start a sweep (or neither, to continue " + o.out +
+                     ")");
   }
   SweepGrid grid;
   grid.methods = ParseMethods(o.methods);
@@ -128,8 +129,8 @@ int Run(const SweepOptions& o) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   pool.jobs = o.jobs > 0 ? o.jobs : std::max(1, cores / sweep.grid().threads_per_job);
   pool.binary = ThisBinary();
-  const PoolResult result =
-      RunSweepLocally(sweep, pool, InstallStopSignals(), [](const std::string& line) { std::cerr << line << "\n"; });
+  const PoolResult result = RunSweepLocally(sweep, pool, InstallStopSignals(),
+                                            [](const std::string& line) { std::cerr << line << "\n"; });
   std::cout << result.finished << " of " << sweep.runs().size() << " runs finished";
   if (result.failed > 0) std::cout << ", " << result.failed << " failed (see " << kSweepLogFolder << "/)";
   std::cout << "\n";
@@ -146,7 +147,8 @@ void AddSweepCommand(CLI::App& app) {
   command->add_option("--seeds", o->seeds, "seeds, e.g. 0-4 or 0,2,7");
   command->add_option("--steps", o->steps, "environment steps of every run (default: the preset's)")
       ->check(CLI::PositiveNumber);
-  command->add_option("--set", o->overrides, "override one key in every run, e.g. --set agent.utd=10 (repeatable)");
+  command->add_option("--set", o->overrides,
+                      "override one key in every run, e.g. --set agent.utd=10 (repeatable)");
   command->add_option("--out", o->out, "sweep folder, e.g. sweeps/NAME (alone: continue the sweep there)");
   command->add_option("--jobs", o->jobs, "runs at the same time (default: cores / threads per job)")
       ->check(CLI::PositiveNumber);
@@ -154,9 +156,11 @@ void AddSweepCommand(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   command->add_flag("--slurm", o->slurm, "write sweep.sbatch (a job array) and submit it with sbatch");
   command->add_flag("--dry-run", o->dry_run, "with --slurm: only write the script");
-  command->add_option("--time", o->slurm_settings.time, "with --slurm: time limit per run (default 04:00:00)");
+  command->add_option("--time", o->slurm_settings.time,
+                      "with --slurm: time limit per run (default 04:00:00)");
   command->add_option("--mem", o->slurm_settings.memory, "with --slurm: memory per run (default 4G)");
-  command->add_option("--partition", o->slurm_settings.partition, "with --slurm: partition (default: the cluster's)");
+  command->add_option("--partition", o->slurm_settings.partition,
+                      "with --slurm: partition (default: the cluster's)");
   command->add_option("--status", o->status, "show the progress of the sweep in this folder");
   command->add_option("--task", o->task, "run one run of --out's sweep (what each Slurm array task does)")
       ->check(CLI::NonNegativeNumber)

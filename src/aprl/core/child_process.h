@@ -2,10 +2,11 @@
 // The child runs in its own process group, so terminal signals reach only the parent.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <sys/types.h>
 #include <vector>
 
 namespace aprl {

@@ -1,12 +1,13 @@
 #include "aprl/eval/report_data.h"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <regex>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "aprl/core/error.h"
 #include "aprl/train/config.h"
@@ -18,8 +19,9 @@ namespace aprl {
 namespace {
 
 // The paper's order: APRL, its comparisons, then its ablations; other methods follow by name.
-const std::vector<std::string> kPaperOrder = {"aprl",           "restricted",   "no_reg",     "safety_critic",
-                                              "hard_constraint", "non_adaptive", "reward_reg", "reference"};
+const std::vector<std::string> kPaperOrder = {"aprl",          "restricted",      "no_reg",
+                                              "safety_critic", "hard_constraint", "non_adaptive",
+                                              "reward_reg",    "reference"};
 // Keys that differ between runs without making a different method.
 const std::set<std::string> kRunKeys = {"run.seed", "agent.threads"};
 constexpr char kBeforeSuffix[] = "_before";
@@ -95,7 +97,8 @@ RunStats ReadRunStats(const ReportRun& run, const ReportSettings& settings) {
   if (const auto summary = ReadJsonFile(run.dir / kSummaryFile)) {
     stats.falls = summary->value("falls", stats.falls);
     stats.wall_seconds = summary->value("wall_seconds", stats.wall_seconds);
-    if (summary->contains("eval")) stats.eval_velocity = EvalVelocity((*summary)["eval"], run.dir / kSummaryFile);
+    if (summary->contains("eval"))
+      stats.eval_velocity = EvalVelocity((*summary)["eval"], run.dir / kSummaryFile);
   }
   return stats;
 }
@@ -168,7 +171,8 @@ void KeepNewest(std::map<int, Evaluation>& by_seed, int seed, const Evaluation& 
   if (it == by_seed.end() || it->second.written < e.written) by_seed[seed] = e;
 }
 
-// (method, scenario) → seed → evaluation; the training run's own evaluation is the "before" one when both exist.
+// (method, scenario) → seed → evaluation; the training run's own evaluation is the "before" one when both
+// exist.
 using SeedEvaluations = std::map<std::pair<std::string, std::string>, std::map<int, Evaluation>>;
 
 void CollectEvaluations(const ReportRun& run, SeedEvaluations& before, SeedEvaluations& after) {
@@ -272,7 +276,8 @@ MeanSe MeanAndStandardError(const std::vector<double>& values) {
 std::vector<ReportRun> FindRuns(const std::vector<std::filesystem::path>& roots) {
   std::vector<ReportRun> runs;
   for (const auto& root : roots) {
-    if (!std::filesystem::is_directory(root)) throw InputError("--runs " + root.string() + " is not a folder");
+    if (!std::filesystem::is_directory(root))
+      throw InputError("--runs " + root.string() + " is not a folder");
     if (std::filesystem::exists(root / kRunConfigFile)) {
       runs.push_back(Identify(root));
       continue;
@@ -291,8 +296,8 @@ std::vector<ReportRun> FindRuns(const std::vector<std::filesystem::path>& roots)
 ReportData BuildReport(const std::vector<ReportRun>& found, const ReportSettings& settings) {
   std::vector<ReportRun> runs;
   for (const auto& run : found) {
-    const bool wanted = settings.methods.empty() || OrderOf(run.method, settings.methods) <
-                                                        static_cast<int>(settings.methods.size());
+    const bool wanted = settings.methods.empty() ||
+                        OrderOf(run.method, settings.methods) < static_cast<int>(settings.methods.size());
     if (wanted && std::filesystem::exists(run.dir / kMetricsFile)) runs.push_back(run);
   }
   if (runs.empty()) throw InputError("no run folder with metrics.csv matches; check --runs and --methods");

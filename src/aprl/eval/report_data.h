@@ -37,11 +37,11 @@ MeanSe MeanAndStandardError(const std::vector<double>& values);
 struct RunStats {
   ReportRun run;
   int64_t steps = 0;
-  double final_velocity = 0;             // m/s
+  double final_velocity = 0;  // m/s
   int64_t falls = 0;
   std::optional<int64_t> steps_to_target;  // first logged step with forward velocity ≥ the target
   double wall_seconds = 0;
-  std::optional<double> eval_velocity;   // summary.json's end-of-run evaluation, m/s
+  std::optional<double> eval_velocity;  // summary.json's end-of-run evaluation, m/s
 };
 
 struct MethodRow {

@@ -10,11 +10,20 @@ std::string EscapeHtml(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -69,8 +78,12 @@ std::string ReportDocument::ToMarkdown() const {
   std::string md;
   for (const Block& b : blocks_) {
     switch (b.kind) {
-      case Block::Kind::kHeading: md += std::string(b.level, '#') + " " + b.text + "\n\n"; break;
-      case Block::Kind::kParagraph: md += b.text + "\n\n"; break;
+      case Block::Kind::kHeading:
+        md += std::string(b.level, '#') + " " + b.text + "\n\n";
+        break;
+      case Block::Kind::kParagraph:
+        md += b.text + "\n\n";
+        break;
       case Block::Kind::kTable:
         md += MarkdownRow(b.header) + MarkdownRow(std::vector<std::string>(b.header.size(), "---"));
         for (const auto& row : b.rows) md += MarkdownRow(row);
@@ -97,7 +110,9 @@ std::string ReportDocument::ToHtml(const std::filesystem::path& folder) const {
         html += "<" + tag + ">" + EscapeHtml(b.text) + "</" + tag + ">\n";
         break;
       }
-      case Block::Kind::kParagraph: html += "<p>" + EscapeHtml(b.text) + "</p>\n"; break;
+      case Block::Kind::kParagraph:
+        html += "<p>" + EscapeHtml(b.text) + "</p>\n";
+        break;
       case Block::Kind::kTable:
         html += "<table>\n" + HtmlRow(b.header, "th");
         for (const auto& row : b.rows) html += HtmlRow(row, "td");

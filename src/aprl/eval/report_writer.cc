@@ -50,15 +50,17 @@ void WriteCurves(const ReportData& data, const std::filesystem::path& path) {
 std::string PythonWithMatplotlib(const PlotSettings& plot) {
   if (!plot.python.empty()) return plot.python;
   if (const char* env = std::getenv("APRL_PYTHON"); env != nullptr && *env != '\0') return env;
-  // Debian's interpreter, where python3-matplotlib is installed, even when another python3 comes first in PATH
+  // Debian's interpreter, where python3-matplotlib is installed, even when another python3 comes first in
+  // PATH
   return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
 }
 
 void DrawFigures(const std::vector<std::pair<std::string, std::vector<std::string>>>& groups,
                  const std::filesystem::path& out, const PlotSettings& plot) {
-  const std::filesystem::path script = plot.script.empty() ? ResolveDataPath("tools/plot_runs.py") : plot.script;
-  std::vector<std::string> command = {PythonWithMatplotlib(plot), script.string(), "--curves",
-                                      (out / kCurvesFile).string(), "--out", out.string()};
+  const std::filesystem::path script =
+      plot.script.empty() ? ResolveDataPath("tools/plot_runs.py") : plot.script;
+  std::vector<std::string> command = {PythonWithMatplotlib(plot),   script.string(), "--curves",
+                                      (out / kCurvesFile).string(), "--out",         out.string()};
   for (const auto& [name, methods] : groups) {
     std::string list;
     for (const auto& m : methods) list += (list.empty() ? "" : ",") + m;
@@ -87,11 +89,14 @@ std::vector<std::string> Methods(const ReportData& data) {
 void MethodTable(const ReportData& data, const ReportSettings& settings, ReportDocument& doc) {
   const std::string target = Fixed(settings.velocity_target, 2);
   doc.Heading("Methods");
-  doc.Paragraph("Mean ± standard error across seeds. Final velocity: mean training forward velocity over the last " +
-                Fixed(100 * settings.final_fraction, 0) +
-                " % of the steps. Evaluation: the deterministic policy at the end of training (summary.json). "
-                "Steps to " + target + " m/s: first logged step whose forward velocity reaches it, over the "
-                "runs that reached it (count in brackets).");
+  doc.Paragraph(
+      "Mean ± standard error across seeds. Final velocity: mean training forward velocity over the last " +
+      Fixed(100 * settings.final_fraction, 0) +
+      " % of the steps. Evaluation: the deterministic policy at the end of training (summary.json). "
+      "Steps to " +
+      target +
+      " m/s: first logged step whose forward velocity reaches it, over the "
+      "runs that reached it (count in brackets).");
   std::vector<std::vector<std::string>> rows;
   for (const MethodRow& m : data.methods) {
     rows.push_back({m.method, std::to_string(m.runs), std::to_string(m.steps), PlusMinus(m.final_velocity, 3),
@@ -109,13 +114,13 @@ void RunTable(const ReportData& data, ReportDocument& doc) {
   doc.Heading("Runs");
   std::vector<std::vector<std::string>> rows;
   for (const RunStats& r : data.runs) {
-    rows.push_back({r.run.method, std::to_string(r.run.seed), std::to_string(r.steps), Fixed(r.final_velocity, 3),
-                    r.eval_velocity ? Fixed(*r.eval_velocity, 3) : "-", std::to_string(r.falls),
-                    r.steps_to_target ? std::to_string(*r.steps_to_target) : "never",
+    rows.push_back({r.run.method, std::to_string(r.run.seed), std::to_string(r.steps),
+                    Fixed(r.final_velocity, 3), r.eval_velocity ? Fixed(*r.eval_velocity, 3) : "-",
+                    std::to_string(r.falls), r.steps_to_target ? std::to_string(*r.steps_to_target) : "never",
                     Fixed(r.wall_seconds / 60, 1), r.run.dir.string()});
   }
-  doc.Table({"method", "seed", "steps", "final velocity (m/s)", "eval velocity (m/s)", "falls", "steps to target",
-             "wall time (min)", "folder"},
+  doc.Table({"method", "seed", "steps", "final velocity (m/s)", "eval velocity (m/s)", "falls",
+             "steps to target", "wall time (min)", "folder"},
             rows);
 }
 
@@ -124,12 +129,15 @@ void ScenarioTable(const ReportData& data, ReportDocument& doc) {
   const std::vector<std::string> methods = Methods(data);
   std::vector<ScenarioCell> cells = data.scenarios;
   std::stable_sort(cells.begin(), cells.end(), [&methods](const ScenarioCell& a, const ScenarioCell& b) {
-    auto rank = [&methods](const std::string& m) { return std::find(methods.begin(), methods.end(), m) - methods.begin(); };
+    auto rank = [&methods](const std::string& m) {
+      return std::find(methods.begin(), methods.end(), m) - methods.begin();
+    };
     return rank(a.method) < rank(b.method);
   });
   doc.Heading("Scenarios");
-  doc.Paragraph("Evaluation protocol of each scenario (eval/<scenario>.json): forward velocity and time to "
-                "cover the path, mean ± standard error across seeds, before and after `aprl finetune`.");
+  doc.Paragraph(
+      "Evaluation protocol of each scenario (eval/<scenario>.json): forward velocity and time to "
+      "cover the path, mean ± standard error across seeds, before and after `aprl finetune`.");
   std::vector<std::vector<std::string>> rows;
   for (const ScenarioCell& c : cells) {
     rows.push_back({c.method, c.scenario, PlusMinus(c.before_velocity, 3), PlusMinus(c.after_velocity, 3),
@@ -145,8 +153,10 @@ void ConfigTable(const ReportData& data, ReportDocument& doc) {
   const std::vector<std::string> methods = Methods(data);
   doc.Heading("Configs");
   std::string files;
-  for (const auto& m : methods) files += (files.empty() ? "" : ", ") + m + ": " + data.method_config.at(m).string();
-  doc.Paragraph("Full configs: " + files + ". The keys in which the methods differ (the seed and thread "
+  for (const auto& m : methods)
+    files += (files.empty() ? "" : ", ") + m + ": " + data.method_config.at(m).string();
+  doc.Paragraph("Full configs: " + files +
+                ". The keys in which the methods differ (the seed and thread "
                 "count aside):");
   std::vector<std::vector<std::string>> rows;
   for (const auto& [key, by_method] : data.config_differences) {
@@ -161,7 +171,8 @@ void ConfigTable(const ReportData& data, ReportDocument& doc) {
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::vector<std::string>>> FigureGroups(const std::vector<std::string>& methods) {
+std::vector<std::pair<std::string, std::vector<std::string>>> FigureGroups(
+    const std::vector<std::string>& methods) {
   std::vector<std::string> comparisons, ablations;
   for (const auto& m : methods) {
     if (m == "aprl") {
@@ -172,7 +183,8 @@ std::vector<std::pair<std::string, std::vector<std::string>>> FigureGroups(const
     }
   }
   std::vector<std::pair<std::string, std::vector<std::string>>> groups = {{"comparisons", comparisons}};
-  const bool any_ablation = std::any_of(methods.begin(), methods.end(), [](const auto& m) { return kAblations.count(m); });
+  const bool any_ablation =
+      std::any_of(methods.begin(), methods.end(), [](const auto& m) { return kAblations.count(m); });
   if (any_ablation) groups.push_back({"ablations", ablations});
   return groups;
 }
@@ -186,15 +198,17 @@ void WriteReport(const ReportData& data, const ReportSettings& settings, const s
 
   ReportDocument doc;
   doc.Heading("aprl report", 1);
-  doc.Paragraph(std::to_string(data.runs.size()) + " training runs of " + std::to_string(data.methods.size()) +
-                " methods. Curves: mean over seeds up to the shortest run's last step, shaded ± standard error "
-                "(curves.csv holds the numbers). Episode return is logged only where an episode ended, and "
-                "episodes end only at a fall, so its points are sparse and grow with the episode's length.");
+  doc.Paragraph(
+      std::to_string(data.runs.size()) + " training runs of " + std::to_string(data.methods.size()) +
+      " methods. Curves: mean over seeds up to the shortest run's last step, shaded ± standard error "
+      "(curves.csv holds the numbers). Episode return is logged only where an episode ended, and "
+      "episodes end only at a fall, so its points are sparse and grow with the episode's length.");
   MethodTable(data, settings, doc);
   const auto groups = FigureGroups(Methods(data));
   for (const auto& [name, methods] : groups) {
-    doc.Figure(name, std::string(name == "comparisons" ? "Comparisons" : "Ablations") +
-                         ": cumulative falls, forward velocity (m/s) and episode return against environment steps");
+    doc.Figure(name,
+               std::string(name == "comparisons" ? "Comparisons" : "Ablations") +
+                   ": cumulative falls, forward velocity (m/s) and episode return against environment steps");
   }
   ScenarioTable(data, doc);
   RunTable(data, doc);

@@ -15,13 +15,14 @@ namespace aprl {
 inline constexpr char kCurvesFile[] = "curves.csv";
 
 struct PlotSettings {
-  std::string python;                    // interpreter with matplotlib; empty: $APRL_PYTHON, else /usr/bin/python3
-  std::filesystem::path script;          // empty: tools/plot_runs.py of the source tree
+  std::string python;            // interpreter with matplotlib; empty: $APRL_PYTHON, else /usr/bin/python3
+  std::filesystem::path script;  // empty: tools/plot_runs.py of the source tree
 };
 
 // The paper's two figures: "comparisons" (APRL, the prior system, no regularisation, the safety critic, and
 // any method it does not know) and "ablations" (APRL and its variants), each with the methods present.
-std::vector<std::pair<std::string, std::vector<std::string>>> FigureGroups(const std::vector<std::string>& methods);
+std::vector<std::pair<std::string, std::vector<std::string>>> FigureGroups(
+    const std::vector<std::string>& methods);
 
 // Writes every file into `out` (created if needed). Throws std::runtime_error with the plotter's output when
 // drawing fails; the tables are written first.

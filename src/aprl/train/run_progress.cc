@@ -59,10 +59,14 @@ RunProgress ReadRunProgress(const std::filesystem::path& dir) {
 
 std::string StateName(RunProgress::State state) {
   switch (state) {
-    case RunProgress::State::kPending: return "pending";
-    case RunProgress::State::kStarted: return "started";
-    case RunProgress::State::kFinished: return "finished";
-    case RunProgress::State::kUnreadable: return "unreadable";
+    case RunProgress::State::kPending:
+      return "pending";
+    case RunProgress::State::kStarted:
+      return "started";
+    case RunProgress::State::kFinished:
+      return "finished";
+    case RunProgress::State::kUnreadable:
+      return "unreadable";
   }
   return "?";
 }

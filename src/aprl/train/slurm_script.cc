@@ -36,7 +36,8 @@ std::string SlurmScript(const Sweep& sweep, const SlurmSettings& settings) {
   s += "# aprl sweep " + dir.filename().string() + ": " + std::to_string(n) +
        " runs, one array task each (written by `aprl sweep --slurm`).\n";
   s += "# Requeue-safe: a task trains its run, or resumes it from its newest checkpoint when the folder\n";
-  s += "# already holds it, and a finished run ends at once. Submitting this file again continues the sweep.\n";
+  s += "# already holds it, and a finished run ends at once. Submitting this file again continues the "
+       "sweep.\n";
   s += "#SBATCH --job-name=aprl-" + dir.filename().string() + "\n";
   s += "#SBATCH --array=0-" + std::to_string(n - 1) + "\n";
   s += "#SBATCH --cpus-per-task=" + std::to_string(sweep.grid().threads_per_job) + "\n";

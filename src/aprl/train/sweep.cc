@@ -47,7 +47,8 @@ std::string PresetList() {
 }
 
 std::filesystem::path PresetPath(const std::string& method) {
-  const std::filesystem::path path = std::filesystem::absolute(ResolveDataPath("configs/" + method + ".toml"));
+  const std::filesystem::path path =
+      std::filesystem::absolute(ResolveDataPath("configs/" + method + ".toml"));
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError("unknown method '" + method + "' (no configs/" + method + ".toml); choose from " +
                      PresetList());
@@ -64,8 +65,10 @@ std::vector<std::string> RunOverrides(const SweepGrid& grid) {
 }
 
 nlohmann::json GridJson(const SweepGrid& grid) {
-  return {{"methods", grid.methods},     {"seeds", grid.seeds},
-          {"steps", grid.steps},         {"overrides", grid.overrides},
+  return {{"methods", grid.methods},
+          {"seeds", grid.seeds},
+          {"steps", grid.steps},
+          {"overrides", grid.overrides},
           {"threads_per_job", grid.threads_per_job}};
 }
 
@@ -166,8 +169,10 @@ std::vector<std::string> Sweep::TaskCommand(size_t index, const std::string& bin
   const std::filesystem::path folder = RunFolder(index);
   if (std::filesystem::exists(folder / kRunConfigFile)) return {binary, "resume", "--run", folder.string()};
   const SweepRun& run = runs_.at(index);
-  std::vector<std::string> command = {binary,   "train", "--config", PresetPath(run.method).string(),
-                                      "--seed", std::to_string(run.seed), "--out", folder.string()};
+  std::vector<std::string> command = {binary,     "train",
+                                      "--config", PresetPath(run.method).string(),
+                                      "--seed",   std::to_string(run.seed),
+                                      "--out",    folder.string()};
   for (const auto& override : RunOverrides(grid_)) {
     command.push_back("--set");
     command.push_back(override);
@@ -189,7 +194,8 @@ void Sweep::SetSlurmJob(const std::string& job_id) {
 void Sweep::Save() const {
   nlohmann::json runs = nlohmann::json::array();
   for (const auto& run : runs_) {
-    nlohmann::json r = {{"name", run.name()}, {"method", run.method}, {"seed", run.seed}, {"state", run.state}};
+    nlohmann::json r = {
+        {"name", run.name()}, {"method", run.method}, {"seed", run.seed}, {"state", run.state}};
     if (run.exit_code) r["exit_code"] = *run.exit_code;
     runs.push_back(r);
   }

@@ -17,8 +17,8 @@ struct PoolSettings {
 };
 
 struct PoolResult {
-  int finished = 0;  // runs complete (including those already complete before)
-  int failed = 0;    // runs whose process exited with an error
+  int finished = 0;      // runs complete (including those already complete before)
+  int failed = 0;        // runs whose process exited with an error
   bool stopped = false;  // `stop` was set: running children were asked to checkpoint and stop
 };
 
