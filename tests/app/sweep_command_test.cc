@@ -15,6 +15,7 @@
 #include "aprl/train/run_folder.h"
 #include "aprl/train/run_progress.h"
 #include "testing/run_aprl.h"
+#include "testing/fresh_dir.h"
 
 namespace aprl {
 namespace {
@@ -22,11 +23,6 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / name;
-  fs::remove_all(dir);
-  return dir;
-}
 
 // Rows of `aprl sweep --status` whose state column is `state`.
 int RowsInState(const std::string& status, const std::string& state) {

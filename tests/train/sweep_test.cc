@@ -5,6 +5,7 @@
 
 #include "aprl/core/error.h"
 #include "aprl/train/run_folder.h"
+#include "testing/fresh_dir.h"
 
 namespace aprl {
 namespace {
@@ -13,11 +14,6 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / name;
-  fs::remove_all(dir);
-  return dir;
-}
 
 SweepGrid TwoByTwo() {
   SweepGrid grid;

@@ -11,6 +11,7 @@
 
 #include "aprl/core/error.h"
 #include "aprl/train/run_folder.h"
+#include "testing/fresh_dir.h"
 
 namespace aprl {
 namespace {
@@ -33,11 +34,6 @@ Config SmallRun(int steps, Config c = LoadConfig({}, {})) {
   return c;
 }
 
-std::filesystem::path FreshDir(const std::string& name) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / name;
-  std::filesystem::remove_all(dir);
-  return dir;
-}
 
 std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

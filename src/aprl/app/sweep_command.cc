@@ -1,7 +1,5 @@
 // `aprl sweep`: run a grid of methods × seeds with a local process pool or as a Slurm job array, and show a
 // sweep's progress from its files.
-#include <unistd.h>
-
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -9,6 +7,7 @@
 
 #include "aprl/app/commands.h"
 #include "aprl/app/stop_signal.h"
+#include "aprl/core/child_process.h"
 #include "aprl/core/error.h"
 #include "aprl/train/run_progress.h"
 #include "aprl/train/slurm_script.h"
@@ -80,12 +79,7 @@ void RunTask(const Sweep& sweep, int task) {
                      std::to_string(sweep.runs().size()) + " runs (tasks 0-" +
                      std::to_string(sweep.runs().size() - 1) + ")");
   }
-  const std::vector<std::string> command = sweep.TaskCommand(task, ThisBinary());
-  std::vector<char*> args;
-  for (const auto& a : command) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  execv(args[0], args.data());
-  throw std::runtime_error("cannot start " + command[0]);
+  ExecProgram(sweep.TaskCommand(task, ThisBinary()));
 }
 
 Sweep CreateOrOpen(const SweepOptions& o) {
@@ -109,9 +103,7 @@ int Run(const SweepOptions& o) {
     return 0;
   }
   if (o.out.empty()) throw InputError("--out is required: the sweep folder, e.g. sweeps/NAME");
-  if (o.task >= 0) {
-    RunTask(Sweep::Open(o.out), o.task);
-  }
+  if (o.task >= 0) RunTask(Sweep::Open(o.out), o.task);
   Sweep sweep = CreateOrOpen(o);
   if (o.slurm) {
     SlurmSettings settings = o.slurm_settings;

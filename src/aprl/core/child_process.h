@@ -11,6 +11,9 @@
 
 namespace aprl {
 
+// Replaces this process with argv[0] (searched in PATH); if that fails, says why on stderr and exits 127.
+[[noreturn]] void ExecProgram(const std::vector<std::string>& argv);
+
 class ChildProcess {
  public:
   // Starts argv[0] (searched in PATH) with the arguments, appending its output to `log`; throws

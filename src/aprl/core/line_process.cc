@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "aprl/core/child_process.h"
+
 namespace aprl {
 namespace {
 
@@ -24,12 +26,7 @@ LineProcess::LineProcess(const std::vector<std::string>& argv) {
     dup2(in[0], STDIN_FILENO);
     dup2(out[1], STDOUT_FILENO);
     close(in[0]), close(in[1]), close(out[0]), close(out[1]);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execvp(args[0], args.data());
-    std::fprintf(stderr, "cannot start %s: %s\n", args[0], std::strerror(errno));
-    _exit(127);
+    ExecProgram(argv);
   }
   close(in[0]);
   close(out[1]);
