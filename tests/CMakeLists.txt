@@ -1,5 +1,6 @@
-foreach(module core nn agent limits robot task train eval app)
-  aprl_add_test_suite(aprl_${module}_tests ${module})
+foreach(module core nn agent limits robot robot/go1 task train eval app)
+  string(REPLACE "/" "_" suite ${module})
+  aprl_add_test_suite(aprl_${suite}_tests ${module})
 endforeach()
 # The command-line tests run the built binary.
 if(TARGET aprl_app_tests)
