@@ -13,15 +13,27 @@ namespace aprl {
 
 // Button bits of bytes 2-3 (byte 2 bit 0 = bit 0), in the order of Unitree's public joystick header.
 enum RemoteButton : uint16_t {
-  kButtonR1 = 1 << 0, kButtonL1 = 1 << 1, kButtonStart = 1 << 2, kButtonSelect = 1 << 3,
-  kButtonR2 = 1 << 4, kButtonL2 = 1 << 5, kButtonF1 = 1 << 6,    kButtonF2 = 1 << 7,
-  kButtonA = 1 << 8,  kButtonB = 1 << 9,  kButtonX = 1 << 10,    kButtonY = 1 << 11,
-  kButtonUp = 1 << 12, kButtonRight = 1 << 13, kButtonDown = 1 << 14, kButtonLeft = 1 << 15,
+  kButtonR1 = 1 << 0,
+  kButtonL1 = 1 << 1,
+  kButtonStart = 1 << 2,
+  kButtonSelect = 1 << 3,
+  kButtonR2 = 1 << 4,
+  kButtonL2 = 1 << 5,
+  kButtonF1 = 1 << 6,
+  kButtonF2 = 1 << 7,
+  kButtonA = 1 << 8,
+  kButtonB = 1 << 9,
+  kButtonX = 1 << 10,
+  kButtonY = 1 << 11,
+  kButtonUp = 1 << 12,
+  kButtonRight = 1 << 13,
+  kButtonDown = 1 << 14,
+  kButtonLeft = 1 << 15,
 };
 
 struct RemoteSettings {
-  double pause_threshold = 0.5;                            // ry above it pauses collection (the paper's)
-  uint16_t emergency_stop = kButtonL2 | kButtonB;          // all of these held: damping at once
+  double pause_threshold = 0.5;                    // ry above it pauses collection (the paper's)
+  uint16_t emergency_stop = kButtonL2 | kButtonB;  // all of these held: damping at once
 };
 
 struct RemoteState {

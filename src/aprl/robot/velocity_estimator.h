@@ -1,0 +1,48 @@
+// The body velocity without a camera (spec §7.3): a Kalman filter that predicts with the accelerometer
+// (gravity removed) and corrects with the leg-kinematics velocity of the feet in contact.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "aprl/robot/leg_kinematics.h"
+#include "aprl/robot/robot.h"
+
+namespace aprl {
+
+struct VelocityEstimatorSettings {
+  double process_noise = 0.0306;       // Q = q·I per step (the released code's, not scaled by dt)
+  double measurement_noise = 0.00621;  // R = r·I
+  double initial_covariance = 0.1;     // P0 = p·I
+  double gravity = 9.81;               // m/s²
+  // a foot touches when its force reaches this, per leg FR, FL, RR, RL: 10 N in simulation (0.2 of the
+  // observation's 50 N scale); the real Go1's raw sensors need [52.8, 142, 140, 180]
+  Eigen::Vector4d contact_threshold{10, 10, 10, 10};
+  LegKinematicsSettings legs;
+  // add the trunk's rotation (gyro × foot position) to each foot's motion; the released code leaves it out
+  bool include_rotation = true;
+};
+
+class VelocityEstimator {
+ public:
+  explicit VelocityEstimator(const VelocityEstimatorSettings& settings);
+
+  // New episode: the estimate and the kinematic measurement back to zero (the covariance is kept).
+  void Reset();
+  // One step of `dt` seconds since the previous reading: predict, then update if a foot touches.
+  // Returns the body-frame velocity estimate, m/s.
+  const Eigen::Vector3d& Step(const RobotState& reading, double dt);
+
+  const Eigen::Vector3d& velocity() const { return x_; }
+  // The legs' measurement of the last step (the previous one when no foot touched).
+  const Eigen::Vector3d& kinematic_velocity() const { return z_; }
+  // Body velocity from the feet in contact of `reading`, or false when none touches.
+  bool KinematicVelocity(const RobotState& reading, Eigen::Vector3d* velocity) const;
+
+ private:
+  VelocityEstimatorSettings settings_;
+  Eigen::Vector3d x_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d p_;
+  Eigen::Vector3d z_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace aprl
