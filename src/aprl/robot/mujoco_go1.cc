@@ -261,6 +261,21 @@ RobotState MujocoGo1::Act(const JointVector& target) {
   return Delayed();
 }
 
+RobotState MujocoGo1::StepTorque(const JointVector& torque) {
+  if (!torque.allFinite()) throw std::invalid_argument("MujocoGo1::StepTorque: torque is not finite");
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double limit = robot_.actuator_torque_limit[j % 3];
+    d->ctrl[actuator_[j]] = frozen_[j] ? 0.0 : std::clamp(torque[j], -limit, limit);
+  }
+  m->opt.disableflags &= ~mjDSBL_SENSOR;
+  mj_step2(m, d);
+  mj_step1(m, d);
+  Record();
+  return Delayed();
+}
+
 void MujocoGo1::UpdatePush() {
   if (push_counter_ > sim_.push_interval_steps - 1) {
     push_counter_ = 0;

@@ -36,6 +36,9 @@ class MujocoGo1 : public Robot {
   }
   RobotState Act(const JointVector& target) override;
   double control_dt() const override { return robot_.control_dt; }
+  // The motor board's side (the emulator): one physics step with `torque` applied, clipped to the actuator
+  // limits (none on a pinned joint), no PD and no pushes; returns the reading after it.
+  RobotState StepTorque(const JointVector& torque);
 
   double total_mass() const { return total_mass_; }  // kg
   Eigen::Vector3d trunk_position() const;            // m, world frame

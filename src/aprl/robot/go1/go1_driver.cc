@@ -1,0 +1,216 @@
+#include "aprl/robot/go1/go1_driver.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace aprl {
+namespace {
+
+constexpr size_t kJitterWindow = 20000;  // cycles kept for the percentiles (40 s at 500 Hz)
+
+double Percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0;
+  const size_t k = std::min(values.size() - 1, static_cast<size_t>(fraction * values.size()));
+  std::nth_element(values.begin(), values.begin() + k, values.end());
+  return values[k];
+}
+
+}  // namespace
+
+std::string DriverModeName(DriverMode mode) {
+  switch (mode) {
+    case DriverMode::kWaiting:
+      return "waiting";
+    case DriverMode::kActive:
+      return "active";
+    case DriverMode::kHolding:
+      return "holding";
+    case DriverMode::kDamping:
+      return "damping";
+    case DriverMode::kSitting:
+      return "sitting";
+  }
+  return "?";
+}
+
+Go1Driver::Go1Driver(const Go1DriverSettings& settings) : settings_(settings), socket_(settings.local_port) {
+  socket_.SetPeer(settings.robot_host, settings.robot_port);
+  previous_target_ = target_ = hold_target_ = sit_from_ = NominalPose();
+}
+
+Go1Driver::~Go1Driver() { Stop(); }
+
+void Go1Driver::Start() {
+  if (running_.exchange(true)) return;
+  start_ = std::chrono::steady_clock::now();
+  thread_ = std::thread([this] { Loop(); });
+}
+
+void Go1Driver::Stop() {
+  if (!running_.exchange(false)) return;
+  thread_.join();
+}
+
+double Go1Driver::Now() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void Go1Driver::Loop() {
+  const double period = 1.0 / settings_.loop_hz;
+  int64_t k = 0;
+  while (running_) {
+    const auto scheduled = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(k * period));
+    std::this_thread::sleep_until(scheduled);
+    const double now = Now();
+    const double lateness = now - k * period;
+    RecordJitter(lateness);
+    Cycle(now);
+    // a cycle that overran skips the ticks it missed instead of bursting to catch up
+    k = std::max(k + 1, static_cast<int64_t>(now / period) + 1);
+  }
+}
+
+void Go1Driver::RecordJitter(double lateness_s) {
+  std::lock_guard lock(mutex_);
+  if (lateness_s > 0.5 / settings_.loop_hz) ++counters_.late_cycles;
+  if (jitter_ms_.size() < kJitterWindow) {
+    jitter_ms_.push_back(1000 * lateness_s);
+  } else {
+    jitter_ms_[jitter_next_] = 1000 * lateness_s;
+    jitter_next_ = (jitter_next_ + 1) % kJitterWindow;
+  }
+  counters_.jitter_max_ms = std::max(counters_.jitter_max_ms, 1000 * lateness_s);
+}
+
+void Go1Driver::ReceiveStates(double now) {
+  std::array<uint8_t, 2048> buffer;
+  while (const std::optional<size_t> n = socket_.Receive(buffer, 0)) {
+    PacketError error;
+    const size_t size = std::min(*n, buffer.size());
+    std::optional<LowState> state =
+        *n > buffer.size() ? std::nullopt
+                           : DecodeLowState(std::span(buffer).first(size), &error, settings_.state_size);
+    counters_.received.Count(*n > buffer.size() ? PacketError::kWrongLength : error);
+    if (!state) continue;
+    if (last_tick_ && state->tick > *last_tick_ + 1) counters_.dropped += state->tick - *last_tick_ - 1;
+    last_tick_ = state->tick;
+    const bool first = !state_;
+    state_ = std::move(state);
+    state_time_ = now;
+    if (first) {
+      previous_target_ = target_ = MeasuredPose();
+      mode_ = DriverMode::kActive;
+    }
+  }
+}
+
+JointVector Go1Driver::MeasuredPose() const {
+  JointVector q;
+  for (int j = 0; j < kNumJoints; ++j) q[j] = state_->motors[j].q;
+  return q;
+}
+
+void Go1Driver::EnterStop(DriverMode mode, Intervention why, double now) {
+  counters_.interventions.Add(why);
+  counters_.stop_state_age_ms = 1000 * (now - state_time_);
+  if (mode == DriverMode::kSitting) sit_from_ = MeasuredPose();
+  stop_time_ = now;
+  mode_ = mode;
+}
+
+std::optional<JointVector> Go1Driver::CycleTarget(double now) {
+  const Go1SafetySettings& s = settings_.safety;
+  const DriverMode mode = mode_.load();
+  if (mode == DriverMode::kDamping) return std::nullopt;
+  if (mode == DriverMode::kHolding) return hold_target_;
+  if (mode == DriverMode::kSitting) {
+    const double p = std::clamp((now - stop_time_) / s.sit_seconds, 0.0, 1.0);
+    return sit_from_ + p * (SittingPose() - sit_from_);
+  }
+  const double p = target_time_ < 0 ? 1.0 : std::clamp((now - target_time_) / settings_.control_dt, 0.0, 1.0);
+  return previous_target_ + p * (target_ - previous_target_);
+}
+
+void Go1Driver::Cycle(double now) {
+  std::lock_guard lock(mutex_);
+  ++counters_.cycles;
+  ReceiveStates(now);
+  if (!state_) {  // the handshake: idle commands until the robot answers
+    counters_.sent += socket_.Send(EncodeLowCommand(LowCommand{})) ? 1 : 0;
+    return;
+  }
+  const Go1SafetySettings& s = settings_.safety;
+  const DriverMode mode = mode_.load();
+  const bool moving = mode == DriverMode::kActive || mode == DriverMode::kHolding;
+  const RemoteState remote = DecodeRemote(state_->wireless);
+  JointVector dq, torque;
+  double hottest = -1e9;
+  for (int j = 0; j < kNumJoints; ++j) {
+    dq[j] = state_->motors[j].dq;
+    torque[j] = state_->motors[j].tau_est;
+    hottest = std::max<double>(hottest, state_->motors[j].temperature);
+  }
+  if (clear_requested_ && !moving) {
+    previous_target_ = target_ = MeasuredPose();
+    target_time_ = -1;
+    mode_ = DriverMode::kActive;
+  }
+  clear_requested_ = false;
+  if (moving && now - state_time_ > s.state_timeout) {
+    EnterStop(DriverMode::kDamping, Intervention::kStateTimeout, now);
+  } else if (mode != DriverMode::kDamping && EmergencyStopRequested(remote, settings_.remote)) {
+    EnterStop(DriverMode::kDamping, Intervention::kEmergencyStop, now);
+  } else if (mode == DriverMode::kActive && target_time_ >= 0 && now - target_time_ > s.target_timeout) {
+    EnterStop(DriverMode::kDamping, Intervention::kTargetTimeout, now);
+  } else if (moving && MechanicalPower(torque, dq) > s.max_power) {
+    EnterStop(DriverMode::kDamping, Intervention::kPowerLimit, now);
+  } else if (moving && hottest > s.max_temperature) {
+    EnterStop(DriverMode::kSitting, Intervention::kTemperature, now);
+  } else if (mode == DriverMode::kActive && PauseRequested(remote, settings_.remote)) {
+    hold_target_ = MeasuredPose();
+    mode_ = DriverMode::kHolding;
+  } else if (mode == DriverMode::kHolding && !PauseRequested(remote, settings_.remote)) {
+    previous_target_ = target_ = hold_target_;
+    target_time_ = now;
+    mode_ = DriverMode::kActive;
+  }
+  std::optional<JointVector> target = CycleTarget(now);
+  LowCommand command = DampingCommand(s);
+  if (target) {
+    counters_.interventions.Add(Intervention::kTorqueCutoff, CutOffTorque(s, MeasuredPose(), dq, *target));
+    counters_.interventions.Add(Intervention::kJointLimit, ClampToJointLimits(*target));
+    command = ServoCommand(s, *target);
+  }
+  counters_.sent += socket_.Send(EncodeLowCommand(command)) ? 1 : 0;
+}
+
+void Go1Driver::SetTarget(const JointVector& target) {
+  std::lock_guard lock(mutex_);
+  const double now = Now();
+  const double p = target_time_ < 0 ? 1.0 : std::clamp((now - target_time_) / settings_.control_dt, 0.0, 1.0);
+  previous_target_ = previous_target_ + p * (target_ - previous_target_);  // from where the blend is now
+  target_ = target;
+  target_time_ = now;
+}
+
+std::optional<LowState> Go1Driver::LatestState(double* age_s) const {
+  std::lock_guard lock(mutex_);
+  if (age_s != nullptr) *age_s = state_ ? Now() - state_time_ : 0;
+  return state_;
+}
+
+void Go1Driver::ClearStop() {
+  std::lock_guard lock(mutex_);
+  clear_requested_ = true;
+}
+
+DriverCounters Go1Driver::counters() const {
+  std::lock_guard lock(mutex_);
+  DriverCounters c = counters_;
+  c.jitter_p50_ms = Percentile(jitter_ms_, 0.5);
+  c.jitter_p99_ms = Percentile(jitter_ms_, 0.99);
+  return c;
+}
+
+}  // namespace aprl

@@ -1,0 +1,112 @@
+// The driver of the real Go1's low-level link: a 500 Hz loop on its own thread that receives the state,
+// interpolates the 20 Hz policy target over the control period, applies the safety layer and sends the
+// command. Watchdogs fall back to damping: no valid state for 20 ms, no new target for 200 ms. A joint
+// above 60 °C makes the robot sit down slowly and wait for the operator; the remote can pause (hold the
+// pose) or stop (damping). Nothing here waits on the policy side.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "aprl/core/udp_socket.h"
+#include "aprl/robot/go1/low_state.h"
+#include "aprl/robot/go1/remote_control.h"
+#include "aprl/robot/go1/safety_layer.h"
+
+namespace aprl {
+
+struct Go1DriverSettings {
+  std::string robot_host = go1::kRobotAddress;
+  uint16_t robot_port = go1::kRobotPort;
+  uint16_t local_port = go1::kLocalPort;  // 0: any free port
+  size_t state_size = go1::kStateSize;    // 820, or the 807-byte form
+  double loop_hz = 500;                   // command rate
+  double control_dt = 0.05;               // the policy's period: a new target is blended in over it
+  Go1SafetySettings safety;
+  RemoteSettings remote;
+};
+
+enum class DriverMode {
+  kWaiting,  // no valid state yet: nothing is commanded
+  kActive,   // following the policy's targets
+  kHolding,  // the remote's pause: holding the pose of the moment
+  kDamping,  // a watchdog, the power limit or the emergency stop: damping until the operator clears it
+  kSitting,  // a hot joint: moving to, then holding, the sitting pose until the operator clears it
+};
+std::string DriverModeName(DriverMode mode);
+
+struct DriverCounters {
+  uint64_t sent = 0;
+  uint64_t cycles = 0;
+  PacketCounters received;   // accepted and rejected state packets
+  uint64_t dropped = 0;      // state ticks skipped by the robot's millisecond counter (lost packets)
+  uint64_t late_cycles = 0;  // woke more than half a period late
+  InterventionCounters interventions;
+  double stop_state_age_ms =
+      0;  // age of the newest state when the latest stop began (the watchdog's reaction)
+  double jitter_p50_ms = 0, jitter_p99_ms = 0, jitter_max_ms = 0;  // wake-up lateness
+};
+
+class Go1Driver {
+ public:
+  // Opens the socket (throws std::runtime_error naming the port); the loop starts with Start().
+  explicit Go1Driver(const Go1DriverSettings& settings);
+  ~Go1Driver();
+
+  void Start();
+  void Stop();
+
+  // The policy's new joint target (20 Hz); blended in from the previous one over control_dt.
+  void SetTarget(const JointVector& target);
+  // The newest valid state and how long ago it arrived, s; nullopt before the first.
+  std::optional<LowState> LatestState(double* age_s = nullptr) const;
+  DriverMode mode() const { return mode_.load(); }
+  // Whether the remote asks to pause collection (the trainer skips storing while it does).
+  bool paused() const { return mode_.load() == DriverMode::kHolding; }
+  // The operator's acknowledgement after a damping or sitting stop: back to following targets, starting
+  // from the measured pose.
+  void ClearStop();
+  DriverCounters counters() const;
+
+ private:
+  double Now() const;  // s since Start, steady clock
+  void Loop();
+  void Cycle(double now);
+  void ReceiveStates(double now);
+  JointVector MeasuredPose() const;
+  // The joint targets of this cycle in the current mode, or nullopt for damping.
+  std::optional<JointVector> CycleTarget(double now);
+  void EnterStop(DriverMode mode, Intervention why, double now);
+  void RecordJitter(double lateness_s);
+
+  Go1DriverSettings settings_;
+  UdpSocket socket_;
+  std::thread thread_;
+  std::chrono::steady_clock::time_point start_;
+  std::atomic<bool> running_{false};
+  std::atomic<DriverMode> mode_{DriverMode::kWaiting};
+
+  mutable std::mutex mutex_;  // guards everything below shared with the policy side
+  std::optional<LowState> state_;
+  double state_time_ = -1;
+  JointVector previous_target_, target_, hold_target_;
+  double target_time_ = -1;
+  bool new_target_ = false;
+  bool clear_requested_ = false;
+  DriverCounters counters_;
+  std::vector<double> jitter_ms_;  // ring of recent wake-up latenesses
+  size_t jitter_next_ = 0;
+
+  // loop-thread only
+  double stop_time_ = 0;
+  JointVector sit_from_;
+  std::optional<uint32_t> last_tick_;
+};
+
+}  // namespace aprl

@@ -1,0 +1,93 @@
+// A simulated Go1 that speaks the robot's side of the low-level link on a UDP port: the MuJoCo Go1 of
+// part 1 steps at 1 kHz in real time, runs the motor board's PD from the gains each command carries, and
+// sends a state packet every millisecond to whoever commanded it. Faults can be injected: state packet
+// loss, extra latency, corrupted CRCs, a silent period, and a hot joint.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "aprl/core/random.h"
+#include "aprl/core/udp_socket.h"
+#include "aprl/robot/go1/low_command.h"
+#include "aprl/robot/go1/low_state.h"
+#include "aprl/robot/go1/remote_control.h"
+#include "aprl/robot/mujoco_go1.h"
+
+namespace aprl {
+
+struct EmulatorFaults {
+  double packet_loss = 0;       // share of state packets not sent, [0, 1]
+  double extra_latency = 0;     // s added before each state packet leaves
+  double corrupt = 0;           // share of state packets sent with a wrong CRC, [0, 1]
+  double silent_from = -1;      // s after start when the robot stops sending (< 0: never)
+  double silent_seconds = 0;    // how long it stays silent
+  int hot_joint = -1;           // joint whose temperature rises (-1: none)
+  double hot_from = 0;          // s after start when it is hot
+  double hot_temperature = 70;  // °C it reports then
+  uint64_t seed = 1;            // of the loss and corruption draws
+};
+
+struct EmulatorSettings {
+  uint16_t port = go1::kRobotPort;  // 0: a free port
+  size_t state_size = go1::kStateSize;
+  SimSettings sim;  // physics_dt is set to the state period
+  double state_hz = 1000;
+  double joint_temperature = 35;  // °C reported normally
+  EmulatorFaults faults;
+};
+
+struct EmulatorCounters {
+  uint64_t states_sent = 0;
+  uint64_t states_lost = 0;  // dropped by packet_loss (and the silent period)
+  uint64_t states_corrupted = 0;
+  PacketCounters commands;  // command packets accepted and refused
+  uint64_t steps = 0;
+};
+
+class Go1Emulator {
+ public:
+  // Loads the scene and binds the port (throws naming the port or the scene).
+  explicit Go1Emulator(const EmulatorSettings& settings);
+  ~Go1Emulator();
+
+  void Start();
+  void Stop();
+  // Stands the robot up again in the nominal pose (the operator's reset, or --auto-reset).
+  void ResetRobot();
+  // What the wireless remote sends from now on (the operator's sticks and buttons).
+  void SetRemote(const RemoteState& remote);
+  // The simulator's true reading (ground truth for the velocity estimator).
+  RobotState TrueState() const;
+  // Trunk height above the start, m (to see falls).
+  double TrunkHeight() const;
+  EmulatorCounters counters() const;
+  uint16_t port() const { return socket_.local_port(); }
+
+ private:
+  void Loop();
+  void Tick(double now);
+  JointVector MotorTorque(const RobotState& reading) const;
+  LowState ToLowState(const RobotState& reading, double now) const;
+  void SendState(std::vector<uint8_t> packet, double now);
+
+  EmulatorSettings settings_;
+  UdpSocket socket_;
+  mutable std::mutex mutex_;
+  MujocoGo1 robot_;
+  RobotState reading_;
+  std::optional<LowCommand> command_;
+  RemoteState remote_;
+  Rng fault_rng_;
+  EmulatorCounters counters_;
+  std::deque<std::pair<double, std::vector<uint8_t>>> outbox_;  // packets waiting out the extra latency
+  uint32_t tick_ = 0;
+  std::thread thread_;
+  std::atomic<bool> running_{false};
+};
+
+}  // namespace aprl

@@ -1,0 +1,177 @@
+// The driver and the emulator on loopback: the link, the watchdogs and the faults, in real time.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "aprl/robot/go1/go1_driver.h"
+#include "aprl/robot/go1/go1_emulator.h"
+
+namespace aprl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+EmulatorSettings Emulator(const EmulatorFaults& faults = {}) {
+  EmulatorSettings e;
+  e.port = 0;
+  e.sim.scene = std::string(APRL_SOURCE_DIR) + "/assets/go1/scene_flat.xml";
+  e.faults = faults;
+  return e;
+}
+
+Go1DriverSettings DriverFor(const Go1Emulator& emulator) {
+  Go1DriverSettings d;
+  d.robot_host = "127.0.0.1";
+  d.robot_port = emulator.port();
+  d.local_port = 0;
+  return d;
+}
+
+// Sends the nominal pose at 20 Hz for `seconds`, calling `each` after every target.
+void Stand(
+    Go1Driver& driver, double seconds, const std::function<void()>& each = [] {}) {
+  const auto start = Clock::now();
+  for (int k = 0; Clock::now() - start < std::chrono::duration<double>(seconds); ++k) {
+    driver.SetTarget(NominalPose());
+    each();
+    std::this_thread::sleep_until(start + std::chrono::milliseconds(50 * (k + 1)));
+  }
+}
+
+TEST(Go1LinkTest, DriverHoldsTheEmulatedRobotStanding) {
+  Go1Emulator emulator(Emulator());
+  Go1Driver driver(DriverFor(emulator));
+  emulator.Start();
+  driver.Start();
+  Stand(driver, 2.0);
+  const DriverCounters c = driver.counters();
+  const EmulatorCounters e = emulator.counters();
+  driver.Stop();
+  emulator.Stop();
+  EXPECT_EQ(driver.mode(), DriverMode::kActive);
+  EXPECT_GT(emulator.TrunkHeight(), 0.2);  // standing (env-check's range is 0.20-0.32 m)
+  EXPECT_GT(c.sent, 800u);                 // 500 Hz
+  EXPECT_GT(c.received.accepted, 1500u);   // 1 kHz
+  EXPECT_EQ(c.received.rejected(), 0u);
+  EXPECT_EQ(e.commands.rejected(), 0u);
+  EXPECT_GT(e.commands.accepted, 800u);
+  EXPECT_EQ(c.interventions[Intervention::kStateTimeout], 0u);
+}
+
+TEST(Go1LinkTest, SilentRobotMeansDampingWithin25Ms) {
+  EmulatorFaults faults;
+  faults.silent_from = 1.0;
+  faults.silent_seconds = 0.5;
+  Go1Emulator emulator(Emulator(faults));
+  Go1Driver driver(DriverFor(emulator));
+  emulator.Start();
+  driver.Start();
+  Stand(driver, 1.4);
+  const DriverCounters c = driver.counters();
+  driver.Stop();
+  emulator.Stop();
+  EXPECT_EQ(driver.mode(), DriverMode::kDamping);
+  EXPECT_EQ(c.interventions[Intervention::kStateTimeout], 1u);
+  EXPECT_GE(c.stop_state_age_ms, 20.0);  // the configured 20 ms, then the next 2 ms cycle
+  EXPECT_LT(c.stop_state_age_ms, 25.0);
+}
+
+TEST(Go1LinkTest, PacketLossIsCountedAndTrainingContinues) {
+  EmulatorFaults faults;
+  faults.packet_loss = 0.1;
+  Go1Emulator emulator(Emulator(faults));
+  Go1Driver driver(DriverFor(emulator));
+  emulator.Start();
+  driver.Start();
+  Stand(driver, 2.0);
+  emulator.Stop();  // nothing more in flight
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const DriverCounters c = driver.counters();
+  const EmulatorCounters e = emulator.counters();
+  driver.Stop();
+  EXPECT_GT(e.states_lost, 100u);
+  // the driver sees a loss as a gap in the robot's tick; losses after the last packet it got are unseen
+  EXPECT_LE(c.dropped, e.states_lost);
+  EXPECT_GE(c.dropped + 3, e.states_lost);
+  EXPECT_EQ(c.received.accepted, e.states_sent);
+  EXPECT_EQ(c.interventions[Intervention::kStateTimeout], 0u);
+}
+
+TEST(Go1LinkTest, CorruptedPacketsAreRejectedAndCounted) {
+  EmulatorFaults faults;
+  faults.corrupt = 0.2;
+  Go1Emulator emulator(Emulator(faults));
+  Go1Driver driver(DriverFor(emulator));
+  emulator.Start();
+  driver.Start();
+  Stand(driver, 1.0);
+  emulator.Stop();
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const DriverCounters c = driver.counters();
+  const EmulatorCounters e = emulator.counters();
+  driver.Stop();
+  EXPECT_GT(e.states_corrupted, 100u);
+  EXPECT_EQ(c.received.bad_crc, e.states_corrupted);
+  EXPECT_EQ(c.received.accepted + c.received.bad_crc, e.states_sent);
+}
+
+TEST(Go1LinkTest, NoNewTargetMeansDamping) {
+  Go1Emulator emulator(Emulator());
+  Go1Driver driver(DriverFor(emulator));
+  emulator.Start();
+  driver.Start();
+  Stand(driver, 0.5);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(driver.mode(), DriverMode::kDamping);
+  EXPECT_EQ(driver.counters().interventions[Intervention::kTargetTimeout], 1u);
+  driver.ClearStop();
+  Stand(driver, 0.3);
+  EXPECT_EQ(driver.mode(), DriverMode::kActive);
+  driver.Stop();
+  emulator.Stop();
+}
+
+TEST(Go1LinkTest, HotJointSitsDownAndWaitsForTheOperator) {
+  EmulatorFaults faults;
+  faults.hot_joint = 4;
+  faults.hot_from = 0.5;
+  Go1Emulator emulator(Emulator(faults));
+  Go1Driver driver(DriverFor(emulator));
+  emulator.Start();
+  driver.Start();
+  Stand(driver, 3.0);
+  EXPECT_EQ(driver.mode(), DriverMode::kSitting);
+  EXPECT_EQ(driver.counters().interventions[Intervention::kTemperature], 1u);
+  const RobotState sitting = emulator.TrueState();
+  EXPECT_NEAR(sitting.joint_position[1], SittingPose()[1], 0.15);  // FR thigh folded
+  driver.Stop();
+  emulator.Stop();
+}
+
+TEST(Go1LinkTest, RemotePausesAndStops) {
+  Go1Emulator emulator(Emulator());
+  Go1Driver driver(DriverFor(emulator));
+  emulator.Start();
+  driver.Start();
+  Stand(driver, 0.3);
+  RemoteState remote;
+  remote.ry = 0.8f;
+  emulator.SetRemote(remote);
+  Stand(driver, 0.2);
+  EXPECT_TRUE(driver.paused());
+  remote.ry = 0;
+  emulator.SetRemote(remote);
+  Stand(driver, 0.2);
+  EXPECT_EQ(driver.mode(), DriverMode::kActive);
+  remote.buttons = kButtonL2 | kButtonB;
+  emulator.SetRemote(remote);
+  Stand(driver, 0.2);
+  EXPECT_EQ(driver.mode(), DriverMode::kDamping);
+  EXPECT_EQ(driver.counters().interventions[Intervention::kEmergencyStop], 1u);
+  driver.Stop();
+  emulator.Stop();
+}
+
+}  // namespace
+}  // namespace aprl
