@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps build run test bench clean
+.PHONY: deps build run test bench fuzz clean
 
 deps:
 	@scripts/install_deps.sh
@@ -27,6 +27,14 @@ test: build
 
 bench: build
 	$(BUILD_DIR)/aprl bench
+
+FUZZ_SECONDS ?= 60
+
+# The Go1 state decoder under libFuzzer for FUZZ_SECONDS (findings go to build/fuzz_findings/).
+fuzz: build
+	@mkdir -p $(BUILD_DIR)/fuzz_findings
+	$(BUILD_DIR)/low_state_fuzzer -max_total_time=$(FUZZ_SECONDS) -max_len=1024 \
+	  -artifact_prefix=$(BUILD_DIR)/fuzz_findings/
 
 clean:
 	rm -rf $(BUILD_DIR)

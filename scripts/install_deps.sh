@@ -17,6 +17,7 @@ packages=(
   libosmesa6-dev ffmpeg    # videos: offscreen software OpenGL for MuJoCo, H.264 encoding (and ffprobe in tests)
   python3-matplotlib       # aprl report: tools/plot_runs.py
   slurm-wlm munge          # aprl sweep --slurm, and the single-node Slurm of its test
+  clang libclang-rt-14-dev # the libFuzzer target of the Go1 state decoder
 )
 
 missing=()
