@@ -16,5 +16,6 @@ void AddRenderCommand(CLI::App& app);
 void AddEnvCheckCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);
 void AddReportCommand(CLI::App& app);
+void AddEmulateGo1Command(CLI::App& app);
 
 }  // namespace aprl

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   aprl::AddEnvCheckCommand(app);
   aprl::AddSweepCommand(app);
   aprl::AddReportCommand(app);
+  aprl::AddEmulateGo1Command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 namespace aprl {
 namespace {
@@ -119,6 +120,7 @@ void Go1Emulator::Tick(double now) {
     socket_.ReplyToLastSender();
   }
   reading_ = robot_.StepTorque(MotorTorque(reading_));
+  if (settings_.auto_reset) ResetIfFallen(now);
   ++tick_;
   ++counters_.steps;
   if (socket_.has_peer()) SendState(EncodeLowState(ToLowState(reading_, now), settings_.state_size), now);
@@ -126,6 +128,20 @@ void Go1Emulator::Tick(double now) {
     counters_.states_sent += socket_.Send(outbox_.front().second) ? 1 : 0;
     outbox_.pop_front();
   }
+}
+
+void Go1Emulator::ResetIfFallen(double now) {
+  const std::array<float, 3> rpy = RollPitchYaw(reading_.orientation);
+  const double limit = 60.0 * std::numbers::pi / 180;
+  if (std::abs(rpy[0]) < limit && std::abs(rpy[1]) < limit) {
+    fallen_since_ = -1;
+    return;
+  }
+  if (fallen_since_ < 0) fallen_since_ = now;
+  if (now - fallen_since_ < settings_.reset_after) return;
+  reading_ = robot_.Reset(NominalPose());
+  fallen_since_ = -1;
+  ++counters_.auto_resets;
 }
 
 void Go1Emulator::ResetRobot() {

@@ -39,6 +39,8 @@ struct EmulatorSettings {
   double state_hz = 1000;
   double joint_temperature = 35;  // °C reported normally
   EmulatorFaults faults;
+  bool auto_reset = false;   // stand the robot up by itself after it has lain fallen for reset_after
+  double reset_after = 1.0;  // s
 };
 
 struct EmulatorCounters {
@@ -47,6 +49,7 @@ struct EmulatorCounters {
   uint64_t states_corrupted = 0;
   PacketCounters commands;  // command packets accepted and refused
   uint64_t steps = 0;
+  uint64_t auto_resets = 0;
 };
 
 class Go1Emulator {
@@ -74,6 +77,8 @@ class Go1Emulator {
   JointVector MotorTorque(const RobotState& reading) const;
   LowState ToLowState(const RobotState& reading, double now) const;
   void SendState(std::vector<uint8_t> packet, double now);
+  // --auto-reset: stands the robot up once it has been tipped over (beyond 60°) for reset_after.
+  void ResetIfFallen(double now);
 
   EmulatorSettings settings_;
   UdpSocket socket_;
@@ -86,6 +91,7 @@ class Go1Emulator {
   EmulatorCounters counters_;
   std::deque<std::pair<double, std::vector<uint8_t>>> outbox_;  // packets waiting out the extra latency
   uint32_t tick_ = 0;
+  double fallen_since_ = -1;  // s, while the trunk is tipped over
   std::thread thread_;
   std::atomic<bool> running_{false};
 };
