@@ -3,17 +3,12 @@
 #include <algorithm>
 #include <chrono>
 
+#include "aprl/core/percentile.h"
+
 namespace aprl {
 namespace {
 
 constexpr size_t kJitterWindow = 20000;  // cycles kept for the percentiles (40 s at 500 Hz)
-
-double Percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0;
-  const size_t k = std::min(values.size() - 1, static_cast<size_t>(fraction * values.size()));
-  std::nth_element(values.begin(), values.begin() + k, values.end());
-  return values[k];
-}
 
 }  // namespace
 

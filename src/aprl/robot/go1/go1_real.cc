@@ -1,0 +1,105 @@
+#include "aprl/robot/go1/go1_real.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <thread>
+
+#include "aprl/core/percentile.h"
+
+namespace aprl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Clock::duration Seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+}  // namespace
+
+RobotState ToRobotState(const LowState& s) {
+  RobotState r;
+  for (int j = 0; j < kNumJoints; ++j) {
+    r.joint_position[j] = s.motors[j].q;
+    r.joint_velocity[j] = s.motors[j].dq;
+    r.joint_torque[j] = s.motors[j].tau_est;
+  }
+  for (int i = 0; i < 4; ++i) r.orientation[i] = s.imu.quaternion[i];
+  for (int i = 0; i < 3; ++i) {
+    r.gyro[i] = s.imu.gyroscope[i];
+    r.accelerometer[i] = s.imu.accelerometer[i];
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) r.foot_force[leg] = s.foot_force[leg];
+  return r;
+}
+
+Go1Real::Go1Real(const Go1RealSettings& settings)
+    : settings_(settings), driver_(settings.driver), estimator_(settings.estimator) {
+  driver_.Start();
+  start_ = deadline_ = last_read_ = Clock::now();
+}
+
+RobotState Go1Real::Read(double dt) {
+  const std::optional<LowState> state = driver_.LatestState();
+  RobotState r = state ? ToRobotState(*state) : RobotState{};
+  r.body_velocity = estimator_.Step(r, dt);
+  r.time = std::chrono::duration<double>(Clock::now() - start_).count();
+  last_read_ = Clock::now();
+  return r;
+}
+
+RobotState Go1Real::Reset(const JointVector& pose) {
+  const auto give_up = Clock::now() + Seconds(settings_.first_state_timeout);
+  while (!driver_.LatestState()) {
+    if (Clock::now() > give_up) {
+      throw std::runtime_error("no state from the Go1 at " + settings_.driver.robot_host + ":" +
+                               std::to_string(settings_.driver.robot_port) + " within " +
+                               std::to_string(settings_.first_state_timeout) +
+                               " s; is the robot on, in low-level mode, and the address right?");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const JointVector from = ToRobotState(*driver_.LatestState()).joint_position;
+  const int steps = std::max(1, static_cast<int>(settings_.stand_seconds / control_dt()));
+  deadline_ = Clock::now();
+  for (int k = 1; k <= steps; ++k) {
+    driver_.SetTarget(from + (static_cast<double>(k) / steps) * (pose - from));
+    deadline_ += Seconds(control_dt());
+    std::this_thread::sleep_until(deadline_);
+  }
+  estimator_.Reset();
+  return Read(control_dt());
+}
+
+void Go1Real::WaitUntilDeadline() {
+  deadline_ += Seconds(control_dt());
+  const auto now = Clock::now();
+  if (now > deadline_) {  // the caller came late: this period is lost, the schedule restarts from now
+    ++missed_;
+    deadline_ = now;
+  } else {
+    std::this_thread::sleep_until(deadline_);
+  }
+  const double lateness = std::chrono::duration<double>(Clock::now() - deadline_).count();
+  jitter_ms_.push_back(1000 * lateness);
+}
+
+RobotState Go1Real::Act(const JointVector& target) {
+  driver_.SetTarget(target);
+  WaitUntilDeadline();
+  ++steps_;
+  const double dt = std::chrono::duration<double>(Clock::now() - last_read_).count();
+  return Read(dt);
+}
+
+ControlTiming Go1Real::timing() const {
+  ControlTiming t;
+  t.jitter_p50_ms = Percentile(jitter_ms_, 0.5);
+  t.jitter_p99_ms = Percentile(jitter_ms_, 0.99);
+  t.jitter_max_ms = jitter_ms_.empty() ? 0 : *std::max_element(jitter_ms_.begin(), jitter_ms_.end());
+  t.steps = steps_;
+  t.missed_deadlines = missed_;
+  return t;
+}
+
+}  // namespace aprl

@@ -1,0 +1,58 @@
+// The real Go1 (or its emulator) behind the Robot interface: the driver's 500 Hz link underneath, the
+// velocity estimator for the body velocity, and a steady 20 Hz schedule: Act sends the target at once and
+// returns the reading at the next control deadline, counting the deadlines it missed.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "aprl/robot/go1/go1_driver.h"
+#include "aprl/robot/robot.h"
+#include "aprl/robot/velocity_estimator.h"
+
+namespace aprl {
+
+struct Go1RealSettings {
+  Go1DriverSettings driver;
+  VelocityEstimatorSettings estimator;
+  double stand_seconds = 1.0;        // Reset blends from the measured pose to the requested one over this
+  double first_state_timeout = 2.0;  // s Reset waits for the robot's first state
+};
+
+struct ControlTiming {
+  double jitter_p50_ms = 0, jitter_p99_ms = 0, jitter_max_ms = 0;  // |wake-up − deadline| of Act
+  int64_t steps = 0;
+  int64_t missed_deadlines = 0;  // Act called after its deadline had passed
+};
+
+class Go1Real : public Robot {
+ public:
+  // Opens the link and starts the driver's loop (throws std::runtime_error naming the port).
+  explicit Go1Real(const Go1RealSettings& settings);
+
+  // Waits for the robot's state (std::runtime_error naming the host and port when none comes), then moves
+  // to `pose` over stand_seconds; a fresh velocity estimate.
+  RobotState Reset(const JointVector& pose) override;
+  RobotState Act(const JointVector& target) override;
+  double control_dt() const override { return settings_.driver.control_dt; }
+
+  Go1Driver& driver() { return driver_; }
+  ControlTiming timing() const;
+
+ private:
+  RobotState Read(double dt);
+  void WaitUntilDeadline();
+
+  Go1RealSettings settings_;
+  Go1Driver driver_;
+  VelocityEstimator estimator_;
+  std::chrono::steady_clock::time_point start_, deadline_, last_read_;
+  std::vector<double> jitter_ms_;
+  int64_t steps_ = 0, missed_ = 0;
+};
+
+// The RobotState of a low state (joint order of go1_constants.h: motors 0..11).
+RobotState ToRobotState(const LowState& state);
+
+}  // namespace aprl
