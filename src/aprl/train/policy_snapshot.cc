@@ -1,0 +1,26 @@
+#include "aprl/train/policy_snapshot.h"
+
+#include <stdexcept>
+
+namespace aprl {
+
+void PolicySnapshot::Publish(Actor& actor) {
+  const ParameterList& params = actor.network().parameters();
+  std::lock_guard lock(mutex_);
+  weights_.resize(params.size());
+  for (size_t i = 0; i < params.size(); ++i) weights_[i] = params[i]->value;
+  version_.fetch_add(1);
+}
+
+bool PolicySnapshot::TryTake(Actor& actor, uint64_t* version) {
+  if (version_.load() <= *version) return false;
+  std::unique_lock lock(mutex_, std::try_to_lock);
+  if (!lock.owns_lock()) return false;
+  const ParameterList& params = actor.network().parameters();
+  if (params.size() != weights_.size()) throw std::logic_error("PolicySnapshot: actor of another shape");
+  for (size_t i = 0; i < params.size(); ++i) params[i]->value = weights_[i];
+  *version = version_.load();
+  return true;
+}
+
+}  // namespace aprl
