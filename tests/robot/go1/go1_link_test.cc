@@ -28,6 +28,20 @@ Go1DriverSettings DriverFor(const Go1Emulator& emulator) {
   return d;
 }
 
+// An emulator and a driver talking to it, both running; stopped (driver first) when the rig ends.
+struct Link {
+  explicit Link(const EmulatorFaults& faults = {}) : emulator(Emulator(faults)), driver(DriverFor(emulator)) {
+    emulator.Start();
+    driver.Start();
+  }
+  ~Link() {
+    driver.Stop();
+    emulator.Stop();
+  }
+  Go1Emulator emulator;
+  Go1Driver driver;
+};
+
 // Sends the nominal pose at 20 Hz for `seconds`, calling `each` after every target.
 void Stand(
     Go1Driver& driver, double seconds, const std::function<void()>& each = [] {}) {
@@ -40,10 +54,9 @@ void Stand(
 }
 
 TEST(Go1LinkTest, DriverHoldsTheEmulatedRobotStanding) {
-  Go1Emulator emulator(Emulator());
-  Go1Driver driver(DriverFor(emulator));
-  emulator.Start();
-  driver.Start();
+  Link link;
+  Go1Emulator& emulator = link.emulator;
+  Go1Driver& driver = link.driver;
   Stand(driver, 2.0);
   const DriverCounters c = driver.counters();
   const EmulatorCounters e = emulator.counters();
@@ -63,10 +76,9 @@ TEST(Go1LinkTest, SilentRobotMeansDampingWithin25Ms) {
   EmulatorFaults faults;
   faults.silent_from = 1.0;
   faults.silent_seconds = 0.5;
-  Go1Emulator emulator(Emulator(faults));
-  Go1Driver driver(DriverFor(emulator));
-  emulator.Start();
-  driver.Start();
+  Link link(faults);
+  Go1Emulator& emulator = link.emulator;
+  Go1Driver& driver = link.driver;
   Stand(driver, 1.4);
   const DriverCounters c = driver.counters();
   driver.Stop();
@@ -80,10 +92,9 @@ TEST(Go1LinkTest, SilentRobotMeansDampingWithin25Ms) {
 TEST(Go1LinkTest, PacketLossIsCountedAndTrainingContinues) {
   EmulatorFaults faults;
   faults.packet_loss = 0.1;
-  Go1Emulator emulator(Emulator(faults));
-  Go1Driver driver(DriverFor(emulator));
-  emulator.Start();
-  driver.Start();
+  Link link(faults);
+  Go1Emulator& emulator = link.emulator;
+  Go1Driver& driver = link.driver;
   Stand(driver, 2.0);
   emulator.Stop();  // nothing more in flight
   std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -101,10 +112,9 @@ TEST(Go1LinkTest, PacketLossIsCountedAndTrainingContinues) {
 TEST(Go1LinkTest, CorruptedPacketsAreRejectedAndCounted) {
   EmulatorFaults faults;
   faults.corrupt = 0.2;
-  Go1Emulator emulator(Emulator(faults));
-  Go1Driver driver(DriverFor(emulator));
-  emulator.Start();
-  driver.Start();
+  Link link(faults);
+  Go1Emulator& emulator = link.emulator;
+  Go1Driver& driver = link.driver;
   Stand(driver, 1.0);
   emulator.Stop();
   std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -117,10 +127,9 @@ TEST(Go1LinkTest, CorruptedPacketsAreRejectedAndCounted) {
 }
 
 TEST(Go1LinkTest, NoNewTargetMeansDamping) {
-  Go1Emulator emulator(Emulator());
-  Go1Driver driver(DriverFor(emulator));
-  emulator.Start();
-  driver.Start();
+  Link link;
+  Go1Emulator& emulator = link.emulator;
+  Go1Driver& driver = link.driver;
   Stand(driver, 0.5);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(driver.mode(), DriverMode::kDamping);
@@ -128,32 +137,26 @@ TEST(Go1LinkTest, NoNewTargetMeansDamping) {
   driver.ClearStop();
   Stand(driver, 0.3);
   EXPECT_EQ(driver.mode(), DriverMode::kActive);
-  driver.Stop();
-  emulator.Stop();
 }
 
 TEST(Go1LinkTest, HotJointSitsDownAndWaitsForTheOperator) {
   EmulatorFaults faults;
   faults.hot_joint = 4;
   faults.hot_from = 0.5;
-  Go1Emulator emulator(Emulator(faults));
-  Go1Driver driver(DriverFor(emulator));
-  emulator.Start();
-  driver.Start();
+  Link link(faults);
+  Go1Emulator& emulator = link.emulator;
+  Go1Driver& driver = link.driver;
   Stand(driver, 3.0);
   EXPECT_EQ(driver.mode(), DriverMode::kSitting);
   EXPECT_EQ(driver.counters().interventions[Intervention::kTemperature], 1u);
   const RobotState sitting = emulator.TrueState();
   EXPECT_NEAR(sitting.joint_position[1], SittingPose()[1], 0.15);  // FR thigh folded
-  driver.Stop();
-  emulator.Stop();
 }
 
 TEST(Go1LinkTest, RemotePausesAndStops) {
-  Go1Emulator emulator(Emulator());
-  Go1Driver driver(DriverFor(emulator));
-  emulator.Start();
-  driver.Start();
+  Link link;
+  Go1Emulator& emulator = link.emulator;
+  Go1Driver& driver = link.driver;
   Stand(driver, 0.3);
   RemoteState remote;
   remote.ry = 0.8f;
@@ -169,8 +172,6 @@ TEST(Go1LinkTest, RemotePausesAndStops) {
   Stand(driver, 0.2);
   EXPECT_EQ(driver.mode(), DriverMode::kDamping);
   EXPECT_EQ(driver.counters().interventions[Intervention::kEmergencyStop], 1u);
-  driver.Stop();
-  emulator.Stop();
 }
 
 }  // namespace
