@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <thread>
 
 #include "aprl/robot/go1/go1_driver.h"
@@ -62,6 +63,11 @@ TEST(Go1LinkTest, DriverHoldsTheEmulatedRobotStanding) {
   const EmulatorCounters e = emulator.counters();
   driver.Stop();
   emulator.Stop();
+  std::printf(
+      "500 Hz driver loop over 2 s: %llu cycles, wake-up jitter p50 %.3f ms, p99 %.3f ms, max %.3f ms, "
+      "%llu late%s\n",
+      static_cast<unsigned long long>(c.cycles), c.jitter_p50_ms, c.jitter_p99_ms, c.jitter_max_ms,
+      static_cast<unsigned long long>(c.late_cycles), c.realtime ? " (SCHED_FIFO)" : "");
   EXPECT_EQ(driver.mode(), DriverMode::kActive);
   EXPECT_GT(emulator.TrunkHeight(), 0.2);  // standing (env-check's range is 0.20-0.32 m)
   EXPECT_GT(c.sent, 800u);                 // 500 Hz

@@ -1,5 +1,8 @@
 #include "aprl/robot/go1/go1_driver.h"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 
@@ -51,6 +54,13 @@ double Go1Driver::Now() const {
 }
 
 void Go1Driver::Loop() {
+  if (settings_.realtime_priority > 0) {
+    sched_param priority{};
+    priority.sched_priority = settings_.realtime_priority;
+    const bool granted = pthread_setschedparam(pthread_self(), SCHED_FIFO, &priority) == 0;
+    std::lock_guard lock(mutex_);
+    counters_.realtime = granted;
+  }
   const double period = 1.0 / settings_.loop_hz;
   int64_t k = 0;
   while (running_) {

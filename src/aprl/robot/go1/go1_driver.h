@@ -27,6 +27,7 @@ struct Go1DriverSettings {
   uint16_t local_port = go1::kLocalPort;  // 0: any free port
   size_t state_size = go1::kStateSize;    // 820, or the 807-byte form
   double loop_hz = 500;                   // command rate
+  int realtime_priority = 80;             // SCHED_FIFO priority of the loop thread (0: normal scheduling)
   double control_dt = 0.05;               // the policy's period: a new target is blended in over it
   Go1SafetySettings safety;
   RemoteSettings remote;
@@ -44,6 +45,7 @@ std::string DriverModeName(DriverMode mode);
 struct DriverCounters {
   uint64_t sent = 0;
   uint64_t cycles = 0;
+  bool realtime = false;     // the loop thread got its SCHED_FIFO priority (needs root or CAP_SYS_NICE)
   PacketCounters received;   // accepted and rejected state packets
   uint64_t dropped = 0;      // state ticks skipped by the robot's millisecond counter (lost packets)
   uint64_t late_cycles = 0;  // woke more than half a period late
