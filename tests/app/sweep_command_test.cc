@@ -158,7 +158,7 @@ TEST(SweepSlurmTest, JobArrayOnARealSingleNodeSlurmFinishesEveryRun) {
   SingleNodeSlurm slurm(FreshDir("slurm"));
   if (!slurm.started()) GTEST_SKIP() << "Slurm could not start here: " << slurm.why_not();
   const fs::path dir = FreshDir("sweep_slurm");
-  const CommandRun submit = RunAprl(TwoByTwo(dir, 120) + " --slurm --time 00:10:00 --mem 500M");
+  const CommandRun submit = RunAprl(TwoByTwo(dir, 200) + " --slurm --time 00:10:00 --mem 500M");
   ASSERT_EQ(submit.exit_code, 0) << submit.err;
   std::smatch id;
   const std::string out = submit.out;
