@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <span>
+#include <string_view>
 
 namespace aprl {
 
@@ -43,5 +44,9 @@ class AtomicFileWriter {
 
 // Replaces the content of `path` with `bytes` in one atomic step.
 void WriteFileAtomically(const std::filesystem::path& path, std::span<const std::byte> bytes);
+// The same for text.
+inline void WriteFileAtomically(const std::filesystem::path& path, std::string_view text) {
+  WriteFileAtomically(path, std::as_bytes(std::span(text.data(), text.size())));
+}
 
 }  // namespace aprl

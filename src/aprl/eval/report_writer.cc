@@ -30,10 +30,6 @@ std::string PlusMinus(const MeanSe& m, int digits) {
   return Fixed(m.mean, digits) + " ± " + Fixed(m.se, digits);
 }
 
-void WriteText(const std::filesystem::path& path, const std::string& text) {
-  WriteFileAtomically(path, std::as_bytes(std::span(text.data(), text.size())));
-}
-
 void WriteCurves(const ReportData& data, const std::filesystem::path& path) {
   std::ostringstream csv;
   csv.precision(10);
@@ -44,7 +40,7 @@ void WriteCurves(const ReportData& data, const std::filesystem::path& path) {
           << c.values[i].se << "," << c.values[i].n << "\n";
     }
   }
-  WriteText(path, csv.str());
+  WriteFileAtomically(path, csv.str());
 }
 
 std::string PythonWithMatplotlib(const PlotSettings& plot) {
@@ -213,9 +209,9 @@ void WriteReport(const ReportData& data, const ReportSettings& settings, const s
   ScenarioTable(data, doc);
   RunTable(data, doc);
   ConfigTable(data, doc);
-  WriteText(out / "report.md", doc.ToMarkdown());
+  WriteFileAtomically(out / "report.md", doc.ToMarkdown());
   DrawFigures(groups, out, plot);
-  WriteText(out / "report.html", doc.ToHtml(out));
+  WriteFileAtomically(out / "report.html", doc.ToHtml(out));
 }
 
 }  // namespace aprl

@@ -9,11 +9,10 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
-
-#include <nlohmann/json.hpp>
 
 #include "aprl/core/atomic_file.h"
 #include "aprl/core/checksum.h"
@@ -296,7 +295,7 @@ fs::path CheckpointStore::Save(int64_t step, const std::function<void(const fs::
         {"format", kFormat}, {"step", step}, {"files", DescribeFiles(temporary)}};
     const std::string text = manifest.dump(2) + "\n";
     // Last, so a folder with a manifest is a folder whose files are complete; this also fsyncs the folder.
-    WriteFileAtomically(temporary / kManifest, std::as_bytes(std::span(text.data(), text.size())));
+    WriteFileAtomically(temporary / kManifest, text);
     Publish(dir_, temporary, final_path);
   } catch (...) {
     fs::remove_all(temporary, ec);

@@ -184,7 +184,7 @@ void MetricsWriter::TruncateAfter(const fs::path& path, int64_t step) {
     if (row_step <= static_cast<double>(step)) kept += line;
   }
   if (kept == text) return;  // nothing to cut: spare the rewrite
-  WriteFileAtomically(path, std::as_bytes(std::span(kept.data(), kept.size())));
+  WriteFileAtomically(path, kept);
 }
 
 ProgressLine::ProgressLine(bool terminal) : terminal_(terminal) {}

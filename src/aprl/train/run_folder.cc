@@ -46,7 +46,7 @@ void CreateRunFolder(const std::filesystem::path& dir, const Config& config, boo
 void WriteRunConfig(const std::filesystem::path& dir, const Config& config) {
   const std::string text = "# Resolved config of this run: `aprl train --config " +
                            (dir / kRunConfigFile).string() + "` repeats it.\n\n" + ConfigToToml(config);
-  WriteFileAtomically(dir / kRunConfigFile, std::as_bytes(std::span(text.data(), text.size())));
+  WriteFileAtomically(dir / kRunConfigFile, text);
 }
 
 void AddToSummary(const std::filesystem::path& dir, const std::string& key, const nlohmann::json& value) {
@@ -65,7 +65,7 @@ void WriteEvalResult(const std::filesystem::path& dir, const std::string& name, 
 
 void WriteJsonFile(const std::filesystem::path& path, const nlohmann::json& value) {
   const std::string text = value.dump(2) + "\n";
-  WriteFileAtomically(path, std::as_bytes(std::span(text.data(), text.size())));
+  WriteFileAtomically(path, text);
 }
 
 std::optional<nlohmann::json> ReadJsonFile(const std::filesystem::path& path) {

@@ -57,7 +57,7 @@ std::filesystem::path WriteSlurmScript(const Sweep& sweep, const SlurmSettings& 
   CheckSettings(settings);
   const std::filesystem::path path = sweep.dir() / kSlurmScriptFile;
   const std::string text = SlurmScript(sweep, settings);
-  WriteFileAtomically(path, std::as_bytes(std::span(text.data(), text.size())));
+  WriteFileAtomically(path, text);
   std::filesystem::permissions(path, std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
   return path;
 }

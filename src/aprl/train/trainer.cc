@@ -313,7 +313,7 @@ void Trainer::SaveCheckpoint() {
     SaveAgentState(agent_, dir / kAgentFile);
     buffer_.Save(dir / kReplayFile);
     if (safety_) SaveSafetyCriticState(safety_->critic, dir / kSafetyFile);
-    WriteFileAtomically(dir / kStateFile, std::as_bytes(std::span(state.data(), state.size())));
+    WriteFileAtomically(dir / kStateFile, state);
   });
 }
 
@@ -350,7 +350,7 @@ void Trainer::Finish() {
   if (UsesSoftLimit()) summary["final_soft_limit"] = soft_limit_.value();
   summary["env_steps_per_s"] = counters_.wall_seconds > 0 ? counters_.step / counters_.wall_seconds : 0;
   const std::string text = summary.dump(2) + "\n";
-  WriteFileAtomically(run_dir_ / kSummaryFile, std::as_bytes(std::span(text.data(), text.size())));
+  WriteFileAtomically(run_dir_ / kSummaryFile, text);
 }
 
 }  // namespace aprl
