@@ -80,8 +80,15 @@ double EvalVelocity(const nlohmann::json& eval, const std::filesystem::path& fil
   throw InputError(file.string() + ": the evaluation has no forward_velocity_mps.mean");
 }
 
-RunStats ReadRunStats(const ReportRun& run, const ReportSettings& settings) {
-  const MetricsTable metrics = MetricsTable::Read(run.dir / kMetricsFile);
+// A training run with its metrics.csv, read once for its row and its curves.
+struct TrainingRun {
+  ReportRun run;
+  MetricsTable metrics;
+};
+
+RunStats ReadRunStats(const TrainingRun& training, const ReportSettings& settings) {
+  const ReportRun& run = training.run;
+  const MetricsTable& metrics = training.metrics;
   const std::vector<double> steps = metrics.Column("step"), velocity = metrics.Column("forward_velocity");
   RunStats stats;
   stats.run = run;
@@ -127,12 +134,12 @@ MethodRow Aggregate(const std::string& method, const std::vector<RunStats>& runs
 }
 
 // Up to the shortest run's last step, so that the mean never jumps where a seed's curve ends.
-Curve MethodCurve(const std::string& method, const std::string& metric, const std::vector<ReportRun>& runs) {
+Curve MethodCurve(const std::string& method, const std::string& metric,
+                  const std::vector<TrainingRun>& runs) {
   std::map<int64_t, std::vector<double>> at_step;
   double shortest = std::numeric_limits<double>::infinity();
-  for (const auto& run : runs) {
+  for (const auto& [run, metrics] : runs) {
     if (run.method != method) continue;
-    const MetricsTable metrics = MetricsTable::Read(run.dir / kMetricsFile);
     if (!metrics.Has(metric)) continue;
     const std::vector<double> steps = metrics.Column("step"), values = metrics.Column(metric);
     shortest = std::min(shortest, steps.empty() ? 0.0 : steps.back());
@@ -308,11 +315,11 @@ ReportData BuildReport(const std::vector<ReportRun>& found, const ReportSettings
   });
   ReportData data;
   std::vector<std::string> methods;
-  std::vector<ReportRun> training;
+  std::vector<TrainingRun> training;
   for (const auto& run : runs) {
     if (run.finetune) continue;
-    training.push_back(run);
-    data.runs.push_back(ReadRunStats(run, settings));
+    training.push_back({run, MetricsTable::Read(run.dir / kMetricsFile)});
+    data.runs.push_back(ReadRunStats(training.back(), settings));
     if (std::find(methods.begin(), methods.end(), run.method) == methods.end()) {
       methods.push_back(run.method);
       data.method_config[run.method] = run.dir / kRunConfigFile;
