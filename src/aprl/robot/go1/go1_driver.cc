@@ -133,6 +133,10 @@ std::optional<JointVector> Go1Driver::CycleTarget(double now) {
     const double p = std::clamp((now - stop_time_) / s.sit_seconds, 0.0, 1.0);
     return sit_from_ + p * (SittingPose() - sit_from_);
   }
+  return BlendedTarget(now);
+}
+
+JointVector Go1Driver::BlendedTarget(double now) const {
   const double p = target_time_ < 0 ? 1.0 : std::clamp((now - target_time_) / settings_.control_dt, 0.0, 1.0);
   return previous_target_ + p * (target_ - previous_target_);
 }
@@ -193,8 +197,7 @@ void Go1Driver::Cycle(double now) {
 void Go1Driver::SetTarget(const JointVector& target) {
   std::lock_guard lock(mutex_);
   const double now = Now();
-  const double p = target_time_ < 0 ? 1.0 : std::clamp((now - target_time_) / settings_.control_dt, 0.0, 1.0);
-  previous_target_ = previous_target_ + p * (target_ - previous_target_);  // from where the blend is now
+  previous_target_ = BlendedTarget(now);  // the new blend starts from where the current one is
   target_ = target;
   target_time_ = now;
 }

@@ -82,6 +82,8 @@ class Go1Driver {
   void Cycle(double now);
   void ReceiveStates(double now);
   JointVector MeasuredPose() const;
+  // The policy's target blended in from the previous one over control_dt (mutex held).
+  JointVector BlendedTarget(double now) const;
   // The joint targets of this cycle in the current mode, or nullopt for damping.
   std::optional<JointVector> CycleTarget(double now);
   void EnterStop(DriverMode mode, Intervention why, double now);
@@ -99,7 +101,6 @@ class Go1Driver {
   double state_time_ = -1;
   JointVector previous_target_, target_, hold_target_;
   double target_time_ = -1;
-  bool new_target_ = false;
   bool clear_requested_ = false;
   DriverCounters counters_;
   std::vector<double> jitter_ms_;  // ring of recent wake-up latenesses
