@@ -14,6 +14,8 @@ SimSettings AtStateRate(SimSettings sim, double state_hz) {
   return sim;
 }
 
+// The IMU's own rpy field: the yaw-pitch-roll (ZYX) angles, not the task's XYZ decomposition (spec §7.4
+// lists the difference), so the emulator sends what the real board sends.
 std::array<float, 3> RollPitchYaw(const Eigen::Vector4d& q) {
   const double w = q[0], x = q[1], y = q[2], z = q[3];
   return {static_cast<float>(std::atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))),
