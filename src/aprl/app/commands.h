@@ -17,5 +17,6 @@ void AddEnvCheckCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);
 void AddReportCommand(CLI::App& app);
 void AddEmulateGo1Command(CLI::App& app);
+void AddRobotCommand(CLI::App& app);
 
 }  // namespace aprl

@@ -22,16 +22,20 @@ struct EmulateOptions {
   double latency_ms = 0;
 };
 
-void PrintCounters(const Go1Emulator& emulator, double seconds) {
+// One line of counters; `since` holds the previous line's time and distance (for the mean true velocity).
+void PrintCounters(const Go1Emulator& emulator, double seconds, std::pair<double, double>& since) {
   const EmulatorCounters c = emulator.counters();
+  const double dt = seconds - since.first;
+  const double velocity = dt > 0 ? (c.forward_distance - since.second) / dt : 0;
+  since = {seconds, c.forward_distance};
   std::printf(
       "%.1f s: %llu states sent, %llu lost, %llu corrupted; %llu commands (%llu refused); "
-      "trunk %.3f m; %llu auto-resets\n",
+      "trunk %.3f m; %llu auto-resets; true forward velocity %.3f m/s (mean since the last line)\n",
       seconds, static_cast<unsigned long long>(c.states_sent), static_cast<unsigned long long>(c.states_lost),
       static_cast<unsigned long long>(c.states_corrupted),
       static_cast<unsigned long long>(c.commands.accepted),
       static_cast<unsigned long long>(c.commands.rejected()), emulator.TrunkHeight(),
-      static_cast<unsigned long long>(c.auto_resets));
+      static_cast<unsigned long long>(c.auto_resets), velocity);
   std::fflush(stdout);
 }
 
@@ -62,7 +66,7 @@ void AddEmulateGo1Command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--hot-temperature", f.hot_temperature, "°C it reports (default 70)");
   command->add_flag("--auto-reset", o->emulator.auto_reset,
-                    "stand the robot up 1 s after it has tipped over");
+                    "stand the robot up (as an operator would) 1 s after it has fallen");
   command->callback([o] {
     const Config config = LoadConfig(o->config);
     EmulatorSettings settings = o->emulator;
@@ -77,13 +81,14 @@ void AddEmulateGo1Command(CLI::App& app) {
               << "-byte states at 1 kHz); Ctrl-C stops" << std::endl;
     const auto start = std::chrono::steady_clock::now();
     double elapsed = 0;
+    std::pair<double, double> since{0, 0};
     for (int k = 1; !stop && (o->seconds <= 0 || elapsed < o->seconds); ++k) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (k % 50 == 0) PrintCounters(emulator, elapsed);
+      if (k % 50 == 0) PrintCounters(emulator, elapsed, since);
     }
     emulator.Stop();
-    PrintCounters(emulator, elapsed);
+    PrintCounters(emulator, elapsed, since);
   });
 }
 

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   aprl::AddSweepCommand(app);
   aprl::AddReportCommand(app);
   aprl::AddEmulateGo1Command(app);
+  aprl::AddRobotCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -14,8 +14,8 @@ struct VelocityEstimatorSettings {
   double measurement_noise = 0.00621;  // R = r·I
   double initial_covariance = 0.1;     // P0 = p·I
   double gravity = 9.81;               // m/s²
-  // a foot touches when its force reaches this, per leg FR, FL, RR, RL: 10 N in simulation (0.2 of the
-  // observation's 50 N scale); the real Go1's raw sensors need [52.8, 142, 140, 180]
+  // a foot touches when its force reaches this, per leg FR, FL, RR, RL: 0.2 of the observation's 50 N
+  // scale, which on the calibrated real Go1 (go1/foot_force.h) is the released code's 0.8·n + 0.2·h
   Eigen::Vector4d contact_threshold{10, 10, 10, 10};
   LegKinematicsSettings legs;
   // add the trunk's rotation (gyro × foot position) to each foot's motion; the released code leaves it out

@@ -196,6 +196,35 @@ void AddEvalKeys(ConfigSchema& s, EvalSettings& c) {
            "episode k's pushes and noise come from seed + k");
 }
 
+void AddRealKeys(ConfigSchema& s, RealSettings& c) {
+  s.AddString("real.host", &c.host, {}, "the Go1's low-level address");
+  s.AddInt("real.port", &c.port, 1, 65535, "the Go1's UDP port");
+  s.AddInt("real.local_port", &c.local_port, 0, 65535, "our UDP port (0: any free one)");
+  s.AddInt("real.state_size", &c.state_size, 807, 820, "state packet length: 820, or 807");
+  s.AddInt("real.driver_priority", &c.driver_priority, 0, 99, "SCHED_FIFO priority of the 500 Hz driver");
+  s.AddInt("real.control_priority", &c.control_priority, 0, 99,
+           "SCHED_FIFO priority of the 20 Hz control thread");
+  s.AddDouble("real.stand_seconds", &c.stand_seconds, 0.05, 60.0, "blend to the nominal pose at reset, s");
+  s.AddDouble("real.first_state_timeout", &c.first_state_timeout, 0.01, 600.0,
+              "wait for the robot's first state, s");
+  s.AddDouble("real.max_power", &c.max_power, 1.0, 5000.0, "mechanical power limit, W (above: damping)");
+  s.AddDouble("real.max_temperature", &c.max_temperature, 20.0, 120.0,
+              "joint temperature limit, °C (above: sit down)");
+  s.AddDouble("real.state_timeout", &c.state_timeout, 0.002, 1.0, "no valid state this long: damping, s");
+  s.AddDouble("real.target_timeout", &c.target_timeout, 0.06, 10.0, "no new target this long: damping, s");
+  s.AddDouble("real.pause_threshold", &c.pause_threshold, 0.0, 1.0, "right stick up past this pauses");
+  s.AddDouble("real.estimator_process_noise", &c.estimator_process_noise, 1e-9, 100.0,
+              "velocity Kalman filter Q per step");
+  s.AddDouble("real.estimator_measurement_noise", &c.estimator_measurement_noise, 1e-9, 100.0,
+              "velocity Kalman filter R");
+  s.AddBool("real.estimator_include_rotation", &c.estimator_include_rotation,
+            "add gyro × foot position to the leg-kinematics velocity");
+  s.AddDouble("real.max_updates_per_step", &c.max_updates_per_step, 0.0, 1000.0,
+              "learner ceiling in agent updates per environment step; 0 = none");
+  s.AddDouble("real.reset_timeout", &c.reset_timeout, 0.1, 3600.0,
+              "--auto-reset: wait this long for the robot to stand, s");
+}
+
 }  // namespace
 
 ConfigSchema BuildSchema(Config& config) {
@@ -210,6 +239,7 @@ ConfigSchema BuildSchema(Config& config) {
   AddSafetyKeys(schema, config.safety);
   AddTrainKeys(schema, config.train);
   AddEvalKeys(schema, config.eval);
+  AddRealKeys(schema, config.real);
   return schema;
 }
 
@@ -280,6 +310,12 @@ void ValidateConfig(const Config& config) {
     throw InputError("eval.max_seconds = " + std::to_string(config.eval.max_seconds) +
                      " is below eval.seconds = " + std::to_string(config.eval.seconds) +
                      ": an episode lasts at least the velocity window; raise eval.max_seconds (default 60)");
+  }
+  const size_t state_size = static_cast<size_t>(config.real.state_size);
+  if (state_size != go1::kStateSize && state_size != go1::kStateSizeShort) {
+    throw InputError("real.state_size = " + std::to_string(state_size) + " is not a Go1 state length: use " +
+                     std::to_string(go1::kStateSize) + " (the default) or " +
+                     std::to_string(go1::kStateSizeShort));
   }
 }
 

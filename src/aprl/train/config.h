@@ -15,6 +15,7 @@
 #include "aprl/robot/sim_settings.h"
 #include "aprl/task/task_settings.h"
 #include "aprl/train/config_schema.h"
+#include "aprl/train/real_settings.h"
 #include "aprl/train/train_settings.h"
 
 namespace aprl {
@@ -34,6 +35,7 @@ struct Config {
   SafetySettings safety;
   TrainSettings train;
   EvalSettings eval;
+  RealSettings real;  // `aprl robot` only
 };
 
 // The key table bound to `config`'s fields (the schema holds pointers into it).

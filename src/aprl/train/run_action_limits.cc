@@ -14,4 +14,19 @@ ActionLimits RunActionLimits(const LimitsSettings& settings, const ActionRescale
   return ActionLimits(settings, Span(rescale.lower()), Span(rescale.upper()));
 }
 
+bool UsesSoftLimit(const LimitsSettings& settings) { return settings.mode == "soft" || settings.mode == "hard"; }
+
+double SurpriseSignal(const LimitsSettings& limits, const TrainSettings& train, const NewestTransition& t,
+                      const DynamicsModel& model, const ReplayBuffer& buffer, DynamicsSurprise& surprise,
+                      double* newest_error) {
+  *newest_error = surprise.NewestError(model, t.observation, t.action, t.next_observation);
+  // Methods that never act through A (box, none) keep its schedule only for the network resets.
+  if (!UsesSoftLimit(limits)) return 0;
+  if (limits.error_signal == "ema_at_falls") {
+    // The released code checks its EMA at every fall, from the first step on.
+    return t.fell ? surprise.RecentError(model, buffer) : 0.0;
+  }
+  return t.step >= train.start_training + limits.surprise_start ? *newest_error : 0.0;
+}
+
 }  // namespace aprl

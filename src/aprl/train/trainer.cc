@@ -14,10 +14,6 @@
 namespace aprl {
 namespace {
 
-constexpr char kAgentFile[] = "agent.safetensors";
-constexpr char kReplayFile[] = "replay.bin";
-constexpr char kStateFile[] = "state.json";
-constexpr char kSafetyFile[] = "safety_critic.safetensors";
 constexpr int kStateFormat = 1;
 
 double Now() {
@@ -28,32 +24,6 @@ SimSettings ResolvedSim(const Config& c) {
   SimSettings sim = c.sim;
   sim.scene = ResolveDataPath(sim.scene).string();
   return sim;
-}
-
-void CheckFinite(const UpdateInfo& info, int64_t step) {
-  const std::pair<const char*, float> values[] = {{"critic loss", info.critic_loss},
-                                                  {"actor loss", info.actor_loss},
-                                                  {"temperature", info.temperature},
-                                                  {"dynamics loss", info.dynamics_loss}};
-  for (const auto& [name, value] : values) {
-    if (!std::isfinite(value)) {
-      throw TrainingDiverged("the " + std::string(name) + " is " + std::to_string(value) + " at step " +
-                             std::to_string(step) + "; training stopped, the last good checkpoint is kept");
-    }
-  }
-}
-
-void CheckFiniteWeights(DroqAgent& agent, int64_t step) {
-  for (const ParameterList* params :
-       {&agent.actor().network().parameters(), &agent.critics().critic(0).parameters(),
-        &agent.dynamics().network().parameters()}) {
-    for (const Parameter* p : *params) {
-      if (!p->value.allFinite()) {
-        throw TrainingDiverged("weight " + p->name + " is not finite at step " + std::to_string(step) +
-                               "; training stopped, the last good checkpoint is kept");
-      }
-    }
-  }
 }
 
 std::string FormatDuration(double seconds) {
@@ -141,19 +111,13 @@ void Trainer::Step() {
                  result.observation.data());
 
   // Algorithm 1: the regularisation is updated from the newest transition before the gradient steps.
-  const LimitsSettings& limits = config_.limits;
   const bool learning = counters_.step >= config_.train.start_training;
-  double error = surprise_.NewestError(agent_.dynamics(), observation_, action, result.observation);
-  interval_.AddDynamicsError(error);
-  bool surprise_counts = counters_.step >= config_.train.start_training + limits.surprise_start;
-  if (limits.error_signal == "ema_at_falls") {
-    // The released code checks its EMA at every fall, from the first step on.
-    error = fell ? surprise_.RecentError(agent_.dynamics(), buffer_) : 0.0;
-    surprise_counts = true;
-  }
-  // Methods that never act through A (box, none) keep its schedule only for the network resets.
-  if (!UsesSoftLimit()) surprise_counts = false;
-  const SoftLimitEvent event = soft_limit_.Observe(surprise_counts ? error : 0.0, fell, config_.agent.utd);
+  double newest_error = 0;
+  const double signal = SurpriseSignal(config_.limits, config_.train,
+                                       {observation_, action, result.observation, fell, counters_.step},
+                                       agent_.dynamics(), buffer_, surprise_, &newest_error);
+  interval_.AddDynamicsError(newest_error);
+  const SoftLimitEvent event = soft_limit_.Observe(signal, fell, config_.agent.utd);
   if (learning) Update(event.soft_limit);
   if (event.reset_networks) {
     agent_.Reinitialize();
@@ -165,7 +129,7 @@ void Trainer::Step() {
   counters_.resets = soft_limit_.resets();
 
   interval_.AddStep(result.diagnostics.forward_velocity, result.reward_terms,
-                    UsesSoftLimit() ? soft_limit : std::numeric_limits<double>::quiet_NaN(), action);
+                    UsesSoftLimit(config_.limits) ? soft_limit : std::numeric_limits<double>::quiet_NaN(), action);
   episode_return_ += result.reward;
   ++episode_length_;
   ++counters_.step;
@@ -241,7 +205,7 @@ void Trainer::ShowProgress(bool force) {
       elapsed > 0 ? static_cast<double>(counters_.step - steps_at_session_start_) / elapsed : 0;
   const double eta = rate > 0 ? static_cast<double>(config_.train.steps - counters_.step) / rate : 0;
   char limit[16] = "-";
-  if (UsesSoftLimit()) std::snprintf(limit, sizeof(limit), "%.3f", soft_limit_.value());
+  if (UsesSoftLimit(config_.limits)) std::snprintf(limit, sizeof(limit), "%.3f", soft_limit_.value());
   char text[256];
   std::snprintf(text, sizeof(text),
                 "step %lld/%d | %.1f steps/s | ETA %s | return %.1f | v %.2f m/s | A %s | falls %lld",
@@ -251,19 +215,11 @@ void Trainer::ShowProgress(bool force) {
   progress_.Show(text);
 }
 
-void Trainer::AddCounters(nlohmann::json& j) const {
-  j["episodes"] = counters_.episodes;
-  j["falls"] = counters_.falls;
-  j["updates"] = counters_.updates;
-  j["sim_warnings"] = counters_.sim_warnings;
-  j["wall_seconds"] = counters_.wall_seconds;
-}
-
 nlohmann::json Trainer::StateJson() const {
   nlohmann::json s;
   s["format"] = kStateFormat;
   s["step"] = counters_.step;
-  AddCounters(s);
+  AddCounters(counters_, s);
   s["episode_return"] = episode_return_;
   s["episode_length"] = episode_length_;
   s["observation"] = std::vector<float>(observation_.data(), observation_.data() + observation_.size());
@@ -279,12 +235,7 @@ nlohmann::json Trainer::StateJson() const {
 void Trainer::RestoreStateJson(const nlohmann::json& s, const std::string& origin, bool environment) {
   try {
     if (s.at("format").get<int>() != kStateFormat) throw InputError(origin + ": unknown state format");
-    counters_.step = s.at("step").get<int64_t>();
-    counters_.episodes = s.at("episodes").get<int64_t>();
-    counters_.falls = s.at("falls").get<int64_t>();
-    counters_.updates = s.at("updates").get<int64_t>();
-    counters_.sim_warnings = s.value("sim_warnings", int64_t{0});  // absent in checkpoints before it existed
-    counters_.wall_seconds = s.at("wall_seconds").get<double>();
+    ReadCounters(s, counters_);
     if (environment) {
       episode_return_ = s.at("episode_return").get<double>();
       episode_length_ = s.at("episode_length").get<int>();
@@ -308,28 +259,16 @@ void Trainer::RestoreStateJson(const nlohmann::json& s, const std::string& origi
 
 void Trainer::SaveCheckpoint() {
   CheckFiniteWeights(agent_, counters_.step);
-  const std::string state = StateJson().dump();
+  const nlohmann::json state = StateJson();
   checkpoints_.Save(counters_.step, [&](const std::filesystem::path& dir) {
-    SaveAgentState(agent_, dir / kAgentFile);
-    buffer_.Save(dir / kReplayFile);
-    if (safety_) SaveSafetyCriticState(safety_->critic, dir / kSafetyFile);
-    WriteFileAtomically(dir / kStateFile, state);
+    SaveLearnerFiles(dir, agent_, buffer_, safety_ ? &safety_->critic : nullptr, state);
   });
 }
 
 void Trainer::LoadCheckpoint(const std::filesystem::path& checkpoint, bool environment) {
-  const std::filesystem::path state_path = checkpoint / kStateFile;
-  std::ifstream in(state_path);
-  nlohmann::json state;
-  try {
-    state = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(state_path.string() + ": " + e.what());
-  }
-  LoadAgent(agent_, checkpoint / kAgentFile);
-  buffer_ = ReplayBuffer::Load(checkpoint / kReplayFile);
-  if (safety_) LoadSafetyCritic(safety_->critic, checkpoint / kSafetyFile);
-  RestoreStateJson(state, state_path.string(), environment);
+  const nlohmann::json state =
+      LoadLearnerFiles(checkpoint, agent_, buffer_, safety_ ? &safety_->critic : nullptr);
+  RestoreStateJson(state, StateFilePath(checkpoint).string(), environment);
   log_((environment ? "resumed from " : "continuing the learning state of ") + checkpoint.string() +
        " at step " + std::to_string(counters_.step));
 }
@@ -340,14 +279,14 @@ void Trainer::Finish() {
     TensorMap tensors;
     std::map<std::string, std::string> metadata;
     AddSafetyCriticTensors(safety_->critic, /*training_state=*/false, tensors, metadata);
-    SaveSafetensors(run_dir_ / kFinalFolder / kSafetyFile, tensors, metadata);
+    SaveSafetensors(run_dir_ / kFinalFolder / kSafetyCriticFile, tensors, metadata);
   }
   nlohmann::json summary;
   summary["steps"] = counters_.step;
-  AddCounters(summary);
+  AddCounters(counters_, summary);
   summary["shrinks"] = counters_.shrinks;
   summary["resets"] = counters_.resets;
-  if (UsesSoftLimit()) summary["final_soft_limit"] = soft_limit_.value();
+  if (UsesSoftLimit(config_.limits)) summary["final_soft_limit"] = soft_limit_.value();
   summary["env_steps_per_s"] = counters_.wall_seconds > 0 ? counters_.step / counters_.wall_seconds : 0;
   const std::string text = summary.dump(2) + "\n";
   WriteFileAtomically(run_dir_ / kSummaryFile, text);

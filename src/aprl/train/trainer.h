@@ -21,15 +21,10 @@
 #include "aprl/train/checkpoint_store.h"
 #include "aprl/train/config.h"
 #include "aprl/train/interval_metrics.h"
+#include "aprl/train/learner_files.h"
 #include "aprl/train/metrics_writer.h"
 
 namespace aprl {
-
-// Training stopped because a loss or a weight is not finite; the last good checkpoint is kept.
-class TrainingDiverged : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 class Trainer {
  public:
@@ -74,13 +69,9 @@ class Trainer {
   void SaveCheckpoint();
   // `environment` false skips the robot and task state (a checkpoint from another scene).
   void LoadCheckpoint(const std::filesystem::path& checkpoint, bool environment = true);
-  // The counters that both the checkpoint state and summary.json carry, under the same names.
-  void AddCounters(nlohmann::json& j) const;
   nlohmann::json StateJson() const;
   void RestoreStateJson(const nlohmann::json& state, const std::string& origin, bool environment);
   void Finish();
-  // Whether the method acts through the soft limit A (soft penalty or hard clip), not a box or nothing.
-  bool UsesSoftLimit() const { return config_.limits.mode == "soft" || config_.limits.mode == "hard"; }
   void ShowProgress(bool force);
 
   Config config_;

@@ -1,12 +1,10 @@
 #include "aprl/robot/go1/go1_driver.h"
 
-#include <pthread.h>
-#include <sched.h>
-
 #include <algorithm>
 #include <chrono>
 
 #include "aprl/core/percentile.h"
+#include "aprl/core/realtime_priority.h"
 
 namespace aprl {
 namespace {
@@ -55,9 +53,7 @@ double Go1Driver::Now() const {
 
 void Go1Driver::Loop() {
   if (settings_.realtime_priority > 0) {
-    sched_param priority{};
-    priority.sched_priority = settings_.realtime_priority;
-    const bool granted = pthread_setschedparam(pthread_self(), SCHED_FIFO, &priority) == 0;
+    const bool granted = SetRealtimePriority(settings_.realtime_priority);
     std::lock_guard lock(mutex_);
     counters_.realtime = granted;
   }
@@ -118,6 +114,7 @@ JointVector Go1Driver::MeasuredPose() const {
 
 void Go1Driver::EnterStop(DriverMode mode, Intervention why, double now) {
   counters_.interventions.Add(why);
+  stop_reason_ = why;
   counters_.stop_state_age_ms = 1000 * (now - state_time_);
   if (mode == DriverMode::kSitting) sit_from_ = MeasuredPose();
   stop_time_ = now;
@@ -160,9 +157,16 @@ void Go1Driver::Cycle(double now) {
     torque[j] = state_->motors[j].tau_est;
     hottest = std::max<double>(hottest, state_->motors[j].temperature);
   }
+  // a burst of power at one impact is not a drain the battery needs protecting from: the limit holds the
+  // average over power_window
+  const double dt = last_cycle_ < 0 ? 0 : now - last_cycle_;
+  last_cycle_ = now;
+  power_w_ += std::min(1.0, dt / s.power_window) * (MechanicalPower(torque, dq) - power_w_);
+  counters_.peak_power_w = std::max(counters_.peak_power_w, power_w_);
   if (clear_requested_ && !moving) {
     previous_target_ = target_ = MeasuredPose();
     target_time_ = -1;
+    stop_reason_.reset();
     mode_ = DriverMode::kActive;
   }
   clear_requested_ = false;
@@ -172,7 +176,7 @@ void Go1Driver::Cycle(double now) {
     EnterStop(DriverMode::kDamping, Intervention::kEmergencyStop, now);
   } else if (mode == DriverMode::kActive && target_time_ >= 0 && now - target_time_ > s.target_timeout) {
     EnterStop(DriverMode::kDamping, Intervention::kTargetTimeout, now);
-  } else if (moving && MechanicalPower(torque, dq) > s.max_power) {
+  } else if (moving && power_w_ > s.max_power) {
     EnterStop(DriverMode::kDamping, Intervention::kPowerLimit, now);
   } else if (moving && hottest > s.max_temperature) {
     EnterStop(DriverMode::kSitting, Intervention::kTemperature, now);
@@ -211,6 +215,19 @@ std::optional<LowState> Go1Driver::LatestState(double* age_s) const {
 void Go1Driver::ClearStop() {
   std::lock_guard lock(mutex_);
   clear_requested_ = true;
+}
+
+void Go1Driver::Relax() {
+  std::lock_guard lock(mutex_);
+  const DriverMode mode = mode_.load();
+  if (mode != DriverMode::kActive && mode != DriverMode::kHolding) return;  // a stop stays what it is
+  stop_reason_.reset();
+  mode_ = DriverMode::kDamping;
+}
+
+std::optional<Intervention> Go1Driver::stop_reason() const {
+  std::lock_guard lock(mutex_);
+  return stop_reason_;
 }
 
 DriverCounters Go1Driver::counters() const {

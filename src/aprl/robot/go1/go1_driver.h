@@ -52,6 +52,7 @@ struct DriverCounters {
   InterventionCounters interventions;
   double stop_state_age_ms =
       0;  // age of the newest state when the latest stop began (the watchdog's reaction)
+  double peak_power_w = 0;  // highest averaged mechanical power seen
   double jitter_p50_ms = 0, jitter_p99_ms = 0, jitter_max_ms = 0;  // wake-up lateness
 };
 
@@ -74,6 +75,11 @@ class Go1Driver {
   // The operator's acknowledgement after a damping or sitting stop: back to following targets, starting
   // from the measured pose.
   void ClearStop();
+  // Damping at the trainer's request, between episodes while the operator resets the robot (not a safety
+  // intervention); ClearStop ends it.
+  void Relax();
+  // What caused the current damping or sitting stop: nullopt while moving or after Relax.
+  std::optional<Intervention> stop_reason() const;
   DriverCounters counters() const;
 
  private:
@@ -102,12 +108,15 @@ class Go1Driver {
   JointVector previous_target_, target_, hold_target_;
   double target_time_ = -1;
   bool clear_requested_ = false;
+  std::optional<Intervention> stop_reason_;
   DriverCounters counters_;
   std::vector<double> jitter_ms_;  // ring of recent wake-up latenesses
   size_t jitter_next_ = 0;
 
   // loop-thread only
   double stop_time_ = 0;
+  double power_w_ = 0;  // Σ|τ·q̇| averaged over power_window
+  double last_cycle_ = -1;
   JointVector sit_from_;
   std::optional<uint32_t> last_tick_;
 };

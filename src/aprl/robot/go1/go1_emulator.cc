@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "aprl/robot/go1/foot_force.h"
+
 namespace aprl {
 namespace {
 
@@ -89,7 +91,7 @@ LowState Go1Emulator::ToLowState(const RobotState& r, double now) const {
     m.temperature = static_cast<int8_t>(hot ? f.hot_temperature : settings_.joint_temperature);
   }
   for (int leg = 0; leg < kNumLegs; ++leg)
-    s.foot_force[leg] = static_cast<int16_t>(std::lround(r.foot_force[leg]));
+    s.foot_force[leg] = FootForceRaw(leg, r.foot_force[leg]);
   s.tick = tick_;
   s.wireless = EncodeRemote(remote_);
   return s;
@@ -122,6 +124,7 @@ void Go1Emulator::Tick(double now) {
     socket_.ReplyToLastSender();
   }
   reading_ = robot_.StepTorque(MotorTorque(reading_));
+  counters_.forward_distance += reading_.body_velocity.x() / settings_.state_hz;
   if (settings_.auto_reset) ResetIfFallen(now);
   ++tick_;
   ++counters_.steps;
@@ -135,7 +138,8 @@ void Go1Emulator::Tick(double now) {
 void Go1Emulator::ResetIfFallen(double now) {
   const std::array<float, 3> rpy = RollPitchYaw(reading_.orientation);
   const double limit = 60.0 * std::numbers::pi / 180;
-  if (std::abs(rpy[0]) < limit && std::abs(rpy[1]) < limit) {
+  const bool lying = robot_.trunk_position().z() < settings_.fallen_height;
+  if (std::abs(rpy[0]) < limit && std::abs(rpy[1]) < limit && !lying) {
     fallen_since_ = -1;
     return;
   }

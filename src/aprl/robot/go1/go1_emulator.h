@@ -39,8 +39,11 @@ struct EmulatorSettings {
   double state_hz = 1000;
   double joint_temperature = 35;  // °C reported normally
   EmulatorFaults faults;
-  bool auto_reset = false;   // stand the robot up by itself after it has lain fallen for reset_after
-  double reset_after = 1.0;  // s
+  // stand the robot up by itself (as an operator would) after it has lain fallen for reset_after: tipped
+  // beyond 60°, or the trunk below fallen_height (it stands at about 0.3 m)
+  bool auto_reset = false;
+  double reset_after = 1.0;     // s
+  double fallen_height = 0.18;  // m
 };
 
 struct EmulatorCounters {
@@ -50,6 +53,8 @@ struct EmulatorCounters {
   PacketCounters commands;  // command packets accepted and refused
   uint64_t steps = 0;
   uint64_t auto_resets = 0;
+  double forward_distance = 0;  // m: ∫ true body-frame x velocity dt, the ground truth of the trainer's
+                                // velocity estimate
 };
 
 class Go1Emulator {
@@ -77,7 +82,7 @@ class Go1Emulator {
   JointVector MotorTorque(const RobotState& reading) const;
   LowState ToLowState(const RobotState& reading, double now) const;
   void SendState(std::vector<uint8_t> packet, double now);
-  // --auto-reset: stands the robot up once it has been tipped over (beyond 60°) for reset_after.
+  // --auto-reset: stands the robot up once it has lain fallen for reset_after.
   void ResetIfFallen(double now);
 
   EmulatorSettings settings_;

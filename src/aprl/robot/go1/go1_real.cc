@@ -1,10 +1,12 @@
 #include "aprl/robot/go1/go1_real.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 
 #include "aprl/core/percentile.h"
+#include "aprl/robot/go1/foot_force.h"
 
 namespace aprl {
 namespace {
@@ -29,7 +31,7 @@ RobotState ToRobotState(const LowState& s) {
     r.gyro[i] = s.imu.gyroscope[i];
     r.accelerometer[i] = s.imu.accelerometer[i];
   }
-  for (int leg = 0; leg < kNumLegs; ++leg) r.foot_force[leg] = s.foot_force[leg];
+  for (int leg = 0; leg < kNumLegs; ++leg) r.foot_force[leg] = FootForceNewtons(leg, s.foot_force[leg]);
   return r;
 }
 
@@ -48,17 +50,22 @@ RobotState Go1Real::Read(double dt) {
   return r;
 }
 
-RobotState Go1Real::Reset(const JointVector& pose) {
+void Go1Real::WaitForState() {
   const auto give_up = Clock::now() + Seconds(settings_.first_state_timeout);
   while (!driver_.LatestState()) {
     if (Clock::now() > give_up) {
+      char within[32];
+      std::snprintf(within, sizeof(within), "%g s", settings_.first_state_timeout);
       throw std::runtime_error("no state from the Go1 at " + settings_.driver.robot_host + ":" +
-                               std::to_string(settings_.driver.robot_port) + " within " +
-                               std::to_string(settings_.first_state_timeout) +
-                               " s; is the robot on, in low-level mode, and the address right?");
+                               std::to_string(settings_.driver.robot_port) + " within " + within +
+                               "; is the robot on, in low-level mode, and the address right?");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+RobotState Go1Real::Reset(const JointVector& pose) {
+  WaitForState();
   const JointVector from = ToRobotState(*driver_.LatestState()).joint_position;
   const int steps = std::max(1, static_cast<int>(settings_.stand_seconds / control_dt()));
   deadline_ = Clock::now();

@@ -31,14 +31,21 @@ class Go1Real : public Robot {
   // Opens the link and starts the driver's loop (throws std::runtime_error naming the port).
   explicit Go1Real(const Go1RealSettings& settings);
 
-  // Waits for the robot's state (std::runtime_error naming the host and port when none comes), then moves
-  // to `pose` over stand_seconds; a fresh velocity estimate.
+  // Waits up to first_state_timeout for the robot's first state; std::runtime_error naming the host and
+  // port when none comes.
+  void WaitForState();
+  // Waits for the robot's state (WaitForState), then moves to `pose` over stand_seconds; a fresh velocity
+  // estimate.
   RobotState Reset(const JointVector& pose) override;
   RobotState Act(const JointVector& target) override;
   double control_dt() const override { return settings_.driver.control_dt; }
 
   Go1Driver& driver() { return driver_; }
+  const Go1Driver& driver() const { return driver_; }
   ControlTiming timing() const;
+  // How late the last Act met its deadline, ms; and the deadlines missed so far.
+  double last_lateness_ms() const { return jitter_ms_.empty() ? 0 : jitter_ms_.back(); }
+  int64_t missed_deadlines() const { return missed_; }
 
  private:
   RobotState Read(double dt);

@@ -19,6 +19,7 @@ struct Go1SafetySettings {
   double power_protect_factor = 0.6;                          // torque limit = actuator limit × this
   std::array<double, 3> torque_limit = kActuatorTorqueLimit;  // hip, thigh, calf, N·m
   double max_power = 500.0;       // W of Σ|τ·q̇| over the joints (our choice); above: damping
+  double power_window = 0.1;      // s: the power is averaged (exponentially) over this before the check
   double max_temperature = 60.0;  // °C; above: sit down, then wait for the operator
   double state_timeout = 0.020;   // s without a valid state: damping
   double target_timeout = 0.200;  // s without a new policy target: damping

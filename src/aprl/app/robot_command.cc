@@ -1,0 +1,119 @@
+// `aprl robot`: real-time training on the Go1 (or `aprl emulate-go1`) over the low-level UDP link.
+#include <poll.h>
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+
+#include "aprl/app/commands.h"
+#include "aprl/app/config_options.h"
+#include "aprl/app/stop_signal.h"
+#include "aprl/core/error.h"
+#include "aprl/train/real_time_trainer.h"
+#include "aprl/train/run_folder.h"
+
+namespace aprl {
+namespace {
+
+void Log(const std::string& line) { std::cerr << line << "\n"; }
+
+struct RobotOptions {
+  ConfigOptions config;
+  std::string host;
+  int port = 0;
+  int local_port = -1;
+  int steps = 0;
+  int seed = -1;
+  std::string out;
+  std::string resume;
+  bool force = false;
+  RealTimeOptions real_time;
+};
+
+// Waits for a line on standard input while watching `stop`; false at end of input or on a stop.
+bool WaitForEnter(const std::string& request, const std::atomic<bool>& stop) {
+  std::cerr << "\n" << request << " (Ctrl-C stops the run) ..." << std::endl;
+  while (!stop.load()) {
+    pollfd input{STDIN_FILENO, POLLIN, 0};
+    if (poll(&input, 1, 200) <= 0) continue;
+    std::string line;
+    return static_cast<bool>(std::getline(std::cin, line));
+  }
+  return false;
+}
+
+std::vector<std::string> Overrides(const RobotOptions& o) {
+  std::vector<std::string> overrides;
+  if (!o.host.empty()) overrides.push_back("real.host=\"" + o.host + "\"");
+  if (o.port > 0) overrides.push_back("real.port=" + std::to_string(o.port));
+  if (o.local_port >= 0) overrides.push_back("real.local_port=" + std::to_string(o.local_port));
+  if (o.steps > 0) overrides.push_back("train.steps=" + std::to_string(o.steps));
+  if (o.seed >= 0) overrides.push_back("run.seed=" + std::to_string(o.seed));
+  return overrides;
+}
+
+void TrainOnRobot(const RobotOptions& o) {
+  const std::atomic<bool>& stop = InstallStopSignals();
+  const bool resume = !o.resume.empty();
+  std::filesystem::path run_dir;
+  Config config;
+  if (resume) {
+    run_dir = o.resume;
+    config = LoadRunConfig(run_dir, Overrides(o));
+  } else {
+    ConfigOptions options = o.config;
+    if (options.path.empty()) options.path = ResolveDataPath("configs/go1_real.toml").string();
+    for (const std::string& item : Overrides(o)) options.overrides.push_back(item);
+    config = LoadConfig(options);
+    run_dir = o.out.empty() ? DefaultRunFolder(options.path, config.run.seed) : std::filesystem::path(o.out);
+  }
+  auto prompt = [&stop](const std::string& request) { return WaitForEnter(request, stop); };
+  RealTimeTrainer trainer(config, run_dir, Log, prompt, o.real_time, isatty(STDERR_FILENO) != 0);
+  // The robot must answer before a new run folder is made, so a wrong address leaves nothing behind.
+  trainer.Connect();
+  if (resume) {
+    WriteRunConfig(run_dir, config);
+    const int64_t step = trainer.ResumeFromCheckpoint();
+    if (step >= config.train.steps) {
+      std::cout << "run already complete at step " << step << "; pass --steps N to extend it\n";
+      return;
+    }
+  } else {
+    CreateRunFolder(run_dir, config, o.force);
+  }
+  Log("real-time training " + std::to_string(config.train.steps) + " steps on the Go1 at " + config.real.host +
+      ":" + std::to_string(config.real.port) + " into " + run_dir.string());
+  if (!trainer.Run(stop)) std::exit(130);
+  std::cout << "run complete: " << run_dir.string() << " (metrics.csv, summary.json, final/)\n";
+}
+
+}  // namespace
+
+void AddRobotCommand(CLI::App& app) {
+  auto o = std::make_shared<RobotOptions>();
+  CLI::App* command =
+      app.add_subcommand("robot", "Train on the Go1 (or aprl emulate-go1) in real time over its UDP link");
+  AddConfigOptions(command, &o->config);
+  command->add_option("--host", o->host, "the robot's address (sets real.host)");
+  command->add_option("--port", o->port, "the robot's UDP port (sets real.port)")->check(CLI::Range(1, 65535));
+  command->add_option("--local-port", o->local_port, "our UDP port, 0: any free one (sets real.local_port)")
+      ->check(CLI::Range(0, 65535));
+  command->add_option("--steps", o->steps, "environment steps (sets train.steps)")->check(CLI::PositiveNumber);
+  command->add_option("--seed", o->seed, "run seed (sets run.seed)")->check(CLI::NonNegativeNumber);
+  command->add_option("--out", o->out, "run folder (default runs/go1_real_s<seed>)");
+  command->add_option("--resume", o->resume, "continue the run in this folder from its newest checkpoint");
+  command->add_flag("--force", o->force, "replace a run already in the --out folder");
+  command->add_flag("--auto-reset", o->real_time.auto_reset,
+                    "after a fall, wait for the robot to be upright again (the emulator's --auto-reset) "
+                    "instead of asking the operator");
+  command->callback([o] {
+    if (!o->resume.empty() && (!o->out.empty() || !o->config.path.empty() || !o->config.scenario.empty() ||
+                               !o->config.overrides.empty())) {
+      throw InputError("--resume continues a run with its own config.toml: drop --out, --config, --scenario "
+                       "and --set (--host, --port, --local-port and --steps may change)");
+    }
+    TrainOnRobot(*o);
+  });
+}
+
+}  // namespace aprl

@@ -1,0 +1,91 @@
+#include "aprl/train/learner_files.h"
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "aprl/agent/agent_state.h"
+#include "aprl/core/atomic_file.h"
+#include "aprl/core/error.h"
+
+namespace aprl {
+namespace {
+
+constexpr char kAgentFile[] = "agent.safetensors";
+constexpr char kReplayFile[] = "replay.bin";
+constexpr char kStateFile[] = "state.json";
+
+}  // namespace
+
+std::filesystem::path StateFilePath(const std::filesystem::path& checkpoint) {
+  return checkpoint / kStateFile;
+}
+
+void SaveLearnerFiles(const std::filesystem::path& dir, DroqAgent& agent, const ReplayBuffer& buffer,
+                      SafetyCritic* safety, const nlohmann::json& state) {
+  SaveAgentState(agent, dir / kAgentFile);
+  buffer.Save(dir / kReplayFile);
+  if (safety) SaveSafetyCriticState(*safety, dir / kSafetyCriticFile);
+  WriteFileAtomically(dir / kStateFile, state.dump());
+}
+
+nlohmann::json LoadLearnerFiles(const std::filesystem::path& checkpoint, DroqAgent& agent,
+                                ReplayBuffer& buffer, SafetyCritic* safety) {
+  const std::filesystem::path state_path = StateFilePath(checkpoint);
+  std::ifstream in(state_path);
+  nlohmann::json state;
+  try {
+    state = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(state_path.string() + ": " + e.what());
+  }
+  LoadAgent(agent, checkpoint / kAgentFile);
+  buffer = ReplayBuffer::Load(checkpoint / kReplayFile);
+  if (safety) LoadSafetyCritic(*safety, checkpoint / kSafetyCriticFile);
+  return state;
+}
+
+void AddCounters(const RunCounters& c, nlohmann::json& j) {
+  j["episodes"] = c.episodes;
+  j["falls"] = c.falls;
+  j["updates"] = c.updates;
+  j["sim_warnings"] = c.sim_warnings;
+  j["wall_seconds"] = c.wall_seconds;
+}
+
+void ReadCounters(const nlohmann::json& j, RunCounters& c) {
+  c.step = j.at("step").get<int64_t>();
+  c.episodes = j.at("episodes").get<int64_t>();
+  c.falls = j.at("falls").get<int64_t>();
+  c.updates = j.at("updates").get<int64_t>();
+  c.sim_warnings = j.value("sim_warnings", int64_t{0});  // absent in checkpoints before it existed
+  c.wall_seconds = j.at("wall_seconds").get<double>();
+}
+
+void CheckFinite(const UpdateInfo& info, int64_t step) {
+  const std::pair<const char*, float> values[] = {{"critic loss", info.critic_loss},
+                                                  {"actor loss", info.actor_loss},
+                                                  {"temperature", info.temperature},
+                                                  {"dynamics loss", info.dynamics_loss}};
+  for (const auto& [name, value] : values) {
+    if (!std::isfinite(value)) {
+      throw TrainingDiverged("the " + std::string(name) + " is " + std::to_string(value) + " at step " +
+                             std::to_string(step) + "; training stopped, the last good checkpoint is kept");
+    }
+  }
+}
+
+void CheckFiniteWeights(DroqAgent& agent, int64_t step) {
+  for (const ParameterList* params :
+       {&agent.actor().network().parameters(), &agent.critics().critic(0).parameters(),
+        &agent.dynamics().network().parameters()}) {
+    for (const Parameter* p : *params) {
+      if (!p->value.allFinite()) {
+        throw TrainingDiverged("weight " + p->name + " is not finite at step " + std::to_string(step) +
+                               "; training stopped, the last good checkpoint is kept");
+      }
+    }
+  }
+}
+
+}  // namespace aprl

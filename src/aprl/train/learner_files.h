@@ -1,0 +1,45 @@
+// What the simulated and the real-time trainer share about the learner's state: the files of a checkpoint
+// (agent, replay buffer, fall critic, state document), the run counters in JSON, and the checks that stop
+// a run whose numbers are no longer finite.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/replay_buffer.h"
+#include "aprl/agent/safety_critic.h"
+#include "aprl/train/interval_metrics.h"
+
+namespace aprl {
+
+// Training stopped because a loss or a weight is not finite; the last good checkpoint is kept.
+class TrainingDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The fall critic's file, in a checkpoint and in final/.
+inline constexpr char kSafetyCriticFile[] = "safety_critic.safetensors";
+
+// Writes the agent, the replay buffer, the fall critic (when not null) and `state` into checkpoint `dir`.
+void SaveLearnerFiles(const std::filesystem::path& dir, DroqAgent& agent, const ReplayBuffer& buffer,
+                      SafetyCritic* safety, const nlohmann::json& state);
+// Reads them back from a checked checkpoint; returns the state document (InputError naming a bad file).
+nlohmann::json LoadLearnerFiles(const std::filesystem::path& checkpoint, DroqAgent& agent,
+                                ReplayBuffer& buffer, SafetyCritic* safety);
+// The state document's path in `checkpoint`, for error messages.
+std::filesystem::path StateFilePath(const std::filesystem::path& checkpoint);
+
+// The counters that both a checkpoint's state and summary.json carry, under the same names.
+void AddCounters(const RunCounters& counters, nlohmann::json& j);
+// Reads what AddCounters wrote (and "step"); nlohmann::json::exception when a key is missing.
+void ReadCounters(const nlohmann::json& j, RunCounters& counters);
+
+// TrainingDiverged when a loss of `info` is not finite at `step`.
+void CheckFinite(const UpdateInfo& info, int64_t step);
+// TrainingDiverged when a weight of the actor, the first critic or the dynamics model is not finite.
+void CheckFiniteWeights(DroqAgent& agent, int64_t step);
+
+}  // namespace aprl

@@ -1,0 +1,463 @@
+#include "aprl/train/real_time_trainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "aprl/agent/agent_state.h"
+#include "aprl/core/atomic_file.h"
+#include "aprl/core/error.h"
+#include "aprl/core/percentile.h"
+#include "aprl/core/realtime_priority.h"
+#include "aprl/train/learner_files.h"
+#include "aprl/train/run_action_limits.h"
+#include "aprl/train/run_folder.h"
+
+namespace aprl {
+namespace {
+
+constexpr int kStateFormat = 1;
+
+using Clock = std::chrono::steady_clock;
+
+double Now() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
+
+const Config& CheckedForRealRobot(const Config& config) {
+  if (config.safety.weight > 0) {
+    throw InputError("safety.weight = " + std::to_string(config.safety.weight) +
+                     ": the fall critic (safety_critic preset) trains in simulation only; use safety.weight = 0 "
+                     "with `aprl robot`");
+  }
+  return config;
+}
+
+// Whether someone stood the robot up (--auto-reset): its trunk within 30° of upright (the z axis of the
+// IMU quaternion w, x, y, z) and every joint within 0.3 rad of the nominal pose.
+bool Standing(const LowState& state) {
+  const std::array<float, 4>& q = state.imu.quaternion;
+  const double up_z = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
+  if (up_z < std::cos(30.0 * M_PI / 180)) return false;
+  const JointVector nominal = NominalPose();
+  for (int j = 0; j < kNumJoints; ++j)
+    if (std::abs(state.motors[j].q - nominal[j]) > 0.3) return false;
+  return true;
+}
+
+// --auto-reset stands the robot up by itself after a fall, a watchdog or the power limit; a hot joint and
+// the emergency stop always need the operator.
+bool AutoClearable(const std::optional<Intervention>& reason) {
+  return !reason || *reason == Intervention::kStateTimeout || *reason == Intervention::kTargetTimeout ||
+         *reason == Intervention::kPowerLimit;
+}
+
+nlohmann::json DriverJson(const DriverCounters& c) {
+  nlohmann::json j;
+  j["realtime"] = c.realtime;
+  j["cycles"] = c.cycles;
+  j["sent"] = c.sent;
+  j["received"] = c.received.accepted;
+  j["bad_crc"] = c.received.bad_crc;
+  j["bad_header"] = c.received.bad_header;
+  j["wrong_length"] = c.received.wrong_length;
+  j["dropped"] = c.dropped;
+  j["late_cycles"] = c.late_cycles;
+  j["jitter_p50_ms"] = c.jitter_p50_ms;
+  j["jitter_p99_ms"] = c.jitter_p99_ms;
+  j["jitter_max_ms"] = c.jitter_max_ms;
+  j["peak_power_w"] = c.peak_power_w;
+  nlohmann::json interventions;
+  for (size_t k = 0; k < c.interventions.count.size(); ++k)
+    interventions[InterventionName(static_cast<Intervention>(k))] = c.interventions.count[k];
+  j["interventions"] = interventions;
+  return j;
+}
+
+}  // namespace
+
+Go1RealSettings RealRobotSettings(const Config& config) {
+  const RealSettings& r = config.real;
+  Go1RealSettings s;
+  Go1DriverSettings& d = s.driver;
+  d.robot_host = r.host;
+  d.robot_port = static_cast<uint16_t>(r.port);
+  d.local_port = static_cast<uint16_t>(r.local_port);
+  d.state_size = static_cast<size_t>(r.state_size);
+  d.realtime_priority = r.driver_priority;
+  d.control_dt = config.robot.control_dt;
+  d.safety.kp = config.robot.kp;
+  d.safety.kd = config.robot.kd;
+  d.safety.power_protect_factor = config.robot.power_protect_factor;
+  d.safety.torque_limit = config.robot.actuator_torque_limit;
+  d.safety.max_power = r.max_power;
+  d.safety.max_temperature = r.max_temperature;
+  d.safety.state_timeout = r.state_timeout;
+  d.safety.target_timeout = r.target_timeout;
+  d.remote.pause_threshold = r.pause_threshold;
+  s.estimator.process_noise = r.estimator_process_noise;
+  s.estimator.measurement_noise = r.estimator_measurement_noise;
+  s.estimator.include_rotation = r.estimator_include_rotation;
+  s.stand_seconds = r.stand_seconds;
+  s.first_state_timeout = r.first_state_timeout;
+  return s;
+}
+
+RealTimeTrainer::RealTimeTrainer(const Config& config, const std::filesystem::path& run_dir,
+                                 std::function<void(const std::string&)> log, OperatorPrompt prompt,
+                                 const RealTimeOptions& options, bool terminal)
+    : config_(CheckedForRealRobot(config)),
+      run_dir_(run_dir),
+      log_(std::move(log)),
+      prompt_(std::move(prompt)),
+      options_(options),
+      robot_(RealRobotSettings(config)),
+      task_(robot_, config.task, config.reward, config.robot.control_dt, static_cast<uint64_t>(config.run.seed)),
+      control_limits_(RunActionLimits(config.limits, task_.action_pipeline().rescale())),
+      control_actor_(kObservationDim, kActionDim, config.agent),
+      explore_rng_(static_cast<uint64_t>(config.run.seed), "real.explore"),
+      warmup_rng_(static_cast<uint64_t>(config.run.seed), "real.warmup"),
+      agent_(kObservationDim, kActionDim, config.agent, static_cast<uint64_t>(config.run.seed)),
+      buffer_(config.agent.replay_capacity, kObservationDim, kActionDim, static_cast<uint64_t>(config.run.seed)),
+      soft_limit_(config.limits),
+      action_limits_(RunActionLimits(config.limits, task_.action_pipeline().rescale())),
+      surprise_(config.limits, kObservationDim),
+      checkpoints_(run_dir, config.train.keep_checkpoints),
+      progress_(terminal) {
+  soft_limit_value_ = soft_limit_.value();
+  snapshot_.Publish(agent_.actor());
+}
+
+RealTimeTrainer::~RealTimeTrainer() {
+  robot_.driver().Relax();
+  // a few cycles of damping commands reach the robot before the link closes
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  robot_.driver().Stop();
+}
+
+void RealTimeTrainer::Connect() { robot_.WaitForState(); }
+
+int64_t RealTimeTrainer::ResumeFromCheckpoint() {
+  const auto latest = checkpoints_.LatestValid(log_);
+  if (latest) {
+    const nlohmann::json s = LoadLearnerFiles(*latest, agent_, buffer_, nullptr);
+    const std::string origin = StateFilePath(*latest).string();
+    try {
+      if (s.at("format").get<int>() != kStateFormat || !s.value("real_time", false))
+        throw InputError("not a checkpoint of `aprl robot`");
+      ReadCounters(s, counters_);
+      soft_limit_.RestoreState(s.at("soft_limit").get<std::vector<double>>());
+      surprise_.RestoreState(s.at("surprise").get<std::vector<double>>());
+      interval_.RestoreState(s.at("interval").get<std::vector<double>>());
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(origin + ": " + e.what());
+    } catch (const InputError& e) {
+      throw InputError(origin + ": " + e.what());
+    }
+    counters_.shrinks = soft_limit_.shrinks();
+    counters_.resets = soft_limit_.resets();
+    soft_limit_value_ = soft_limit_.value();
+    snapshot_.Publish(agent_.actor());
+    log_("resumed the learning state of " + latest->string() + " at step " + std::to_string(counters_.step));
+  }
+  MetricsWriter::TruncateAfter(run_dir_ / kMetricsFile, counters_.step);
+  return counters_.step;
+}
+
+bool RealTimeTrainer::Run(const std::atomic<bool>& stop) {
+  if (!metrics_writer_)
+    metrics_writer_ = std::make_unique<MetricsWriter>(run_dir_ / kMetricsFile, IntervalMetrics::Columns());
+  session_start_ = interval_start_ = Now();
+  wall_at_session_start_ = counters_.wall_seconds;
+  session_start_step_ = counters_.step;
+  session_start_updates_ = counters_.updates;
+  control_step_ = counters_.step;
+  control_done_ = false;
+  halt_ = false;
+  // Different warm-up and exploration draws in each session of a resumed run.
+  warmup_rng_ = Rng(static_cast<uint64_t>(config_.run.seed + counters_.step), "real.warmup");
+  explore_rng_ = Rng(static_cast<uint64_t>(config_.run.seed + counters_.step), "real.explore");
+  std::thread control([this, &stop] {
+    try {
+      ControlLoop(stop);
+    } catch (...) {
+      control_error_ = std::current_exception();
+    }
+    control_done_ = true;
+  });
+  try {
+    LearnerLoop();
+  } catch (...) {
+    halt_ = true;
+    control.join();
+    throw;
+  }
+  control.join();
+  progress_.Finish();
+  if (control_error_) {
+    SaveCheckpoint();
+    std::rethrow_exception(control_error_);
+  }
+  SaveCheckpoint();
+  if (counters_.step < config_.train.steps) {
+    log_("stopped at step " + std::to_string(counters_.step) + "; continue with `aprl robot --resume " +
+         run_dir_.string() + "`");
+    return false;
+  }
+  Finish();
+  return true;
+}
+
+// ---- control thread -------------------------------------------------------------------------------
+
+void RealTimeTrainer::ControlLoop(const std::atomic<bool>& stop) {
+  if (config_.real.control_priority > 0 && !SetRealtimePriority(config_.real.control_priority))
+    log_("the control thread runs without real-time priority (needs root or CAP_SYS_NICE)");
+  Go1Driver& driver = robot_.driver();
+  std::optional<Eigen::VectorXf> observation = StartEpisode("start", stop);
+  while (observation && !Halted(stop) && control_step_.load() < config_.train.steps) {
+    std::string interruption;
+    if (driver.paused()) interruption = "paused by the remote";
+    if (driver.mode() == DriverMode::kDamping || driver.mode() == DriverMode::kSitting)
+      interruption = "the driver stopped (" + DriverModeName(driver.mode()) + ")";
+    if (!interruption.empty()) {
+      Transition end;
+      end.is_step = false;
+      end.episode_end = true;
+      end.episode_return = episode_return_;
+      end.episode_length = episode_length_;
+      inbox_.Push(std::move(end));
+      while (driver.paused() && !Halted(stop)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      observation = StartEpisode(interruption, stop);
+      continue;
+    }
+    const double soft_limit = soft_limit_value_.load();
+    snapshot_.TryTake(control_actor_, &policy_version_);
+    const Eigen::VectorXf action =
+        control_limits_.Constrain(ChooseAction(*observation, soft_limit, control_step_.load()), soft_limit);
+    if (!action.allFinite()) {
+      throw TrainingDiverged("the policy produced a non-finite action at step " +
+                             std::to_string(control_step_.load()) + "; nothing was sent to the robot");
+    }
+    const StepResult result = task_.Step(control_limits_.Executed(action));
+    episode_return_ += result.reward;
+    ++episode_length_;
+    Transition t;
+    t.observation = *observation;
+    t.action = action;
+    t.reward = static_cast<float>(result.reward);
+    t.discount = result.terminated ? 0.0f : 1.0f;
+    t.next_observation = result.observation;
+    t.fell = result.terminated;
+    t.forward_velocity = result.diagnostics.forward_velocity;
+    t.reward_terms = result.reward_terms;
+    t.soft_limit = soft_limit;
+    t.lateness_ms = robot_.last_lateness_ms();
+    t.missed_deadlines = robot_.missed_deadlines();
+    t.episode_end = result.terminated || result.truncated;
+    t.episode_return = episode_return_;
+    t.episode_length = episode_length_;
+    inbox_.Push(std::move(t));
+    ++control_step_;
+    if (result.terminated) {
+      observation = StartEpisode("fell at step " + std::to_string(control_step_.load()), stop);
+    } else if (result.truncated) {
+      observation = StartEpisode("", stop);
+    } else {
+      observation = result.observation;
+    }
+  }
+  driver.Relax();
+}
+
+Eigen::VectorXf RealTimeTrainer::ChooseAction(const Eigen::VectorXf& observation, double soft_limit,
+                                              int64_t step) {
+  if (step < config_.train.start_training)
+    return control_limits_.RandomAction(soft_limit, config_.train.exploration_eps, warmup_rng_);
+  act_sample_.noise.resize(kActionDim, 1);
+  explore_rng_.FillNormal(act_sample_.noise.data(), kActionDim);
+  control_actor_.Sample(observation, act_workspace_, act_sample_);
+  return act_sample_.action.col(0);
+}
+
+std::optional<Eigen::VectorXf> RealTimeTrainer::StartEpisode(const std::string& why,
+                                                              const std::atomic<bool>& stop) {
+  episode_return_ = 0;
+  episode_length_ = 0;
+  Go1Driver& driver = robot_.driver();
+  if (!why.empty()) {
+    driver.Relax();
+    const std::optional<Intervention> reason = driver.stop_reason();
+    const std::string what = reason ? why + ": " + InterventionName(*reason) : why;
+    const bool automatic = options_.auto_reset && AutoClearable(reason) && WaitUntilStanding(stop);
+    if (Halted(stop)) return std::nullopt;
+    if (!automatic) {
+      if (!prompt_(what + ". Stand the robot up in a clear space, then press Enter")) return std::nullopt;
+    }
+    driver.ClearStop();
+  }
+  return task_.Reset();
+}
+
+bool RealTimeTrainer::WaitUntilStanding(const std::atomic<bool>& stop) {
+  const auto give_up = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(config_.real.reset_timeout));
+  while (!Halted(stop) && Clock::now() < give_up) {
+    double age = 0;
+    const std::optional<LowState> state = robot_.driver().LatestState(&age);
+    if (state && age < config_.real.state_timeout && Standing(*state)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+// ---- learner thread -------------------------------------------------------------------------------
+
+void RealTimeTrainer::LearnerLoop() {
+  while (true) {
+    // read before draining: everything the control thread pushed before it finished is drained below
+    const bool control_done = control_done_.load();
+    for (const Transition& t : inbox_.Drain()) Absorb(t);
+    if (control_done) return;
+    ShowProgress(false);
+    if (MayUpdate()) {
+      if (update_hook_) update_hook_();
+      Update();
+      snapshot_.Publish(agent_.actor());
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+}
+
+bool RealTimeTrainer::MayUpdate() const {
+  const int64_t learning_steps = counters_.step - config_.train.start_training;
+  if (learning_steps < 0 || buffer_.size() == 0) return false;
+  const double ceiling = config_.real.max_updates_per_step;
+  return ceiling <= 0 || static_cast<double>(counters_.updates) < ceiling * static_cast<double>(learning_steps);
+}
+
+void RealTimeTrainer::Absorb(const Transition& t) {
+  if (t.is_step) {
+    buffer_.Insert(t.observation.data(), t.action.data(), t.reward, t.discount, t.next_observation.data());
+    double newest_error = 0;
+    const double signal =
+        SurpriseSignal(config_.limits, config_.train, {t.observation, t.action, t.next_observation, t.fell, counters_.step},
+                       agent_.dynamics(), buffer_, surprise_, &newest_error);
+    interval_.AddDynamicsError(newest_error);
+    const SoftLimitEvent event = soft_limit_.Observe(signal, t.fell, config_.agent.utd);
+    update_limit_ = event.soft_limit;
+    soft_limit_value_ = soft_limit_.value();
+    if (event.reset_networks) {
+      agent_.Reinitialize();
+      snapshot_.Publish(agent_.actor());
+      log_("step " + std::to_string(counters_.step + 1) + ": networks re-initialised");
+    }
+    counters_.shrinks = soft_limit_.shrinks();
+    counters_.resets = soft_limit_.resets();
+    interval_.AddStep(t.forward_velocity, t.reward_terms,
+                      UsesSoftLimit(config_.limits) ? t.soft_limit : std::numeric_limits<double>::quiet_NaN(),
+                      t.action);
+    lateness_ms_.push_back(t.lateness_ms);
+    missed_deadlines_ = t.missed_deadlines;
+    ++counters_.step;
+    if (t.fell) ++counters_.falls;
+  }
+  if (t.episode_end) {
+    interval_.AddEpisode(t.episode_return, t.episode_length);
+    ++counters_.episodes;
+  }
+  counters_.wall_seconds = wall_at_session_start_ + (Now() - session_start_);
+  if (!t.is_step) return;
+  if (counters_.step % config_.train.log_every == 0) EndInterval();
+  if (counters_.step % config_.train.checkpoint_every == 0) SaveCheckpoint();
+}
+
+void RealTimeTrainer::Update() {
+  buffer_.Sample(agent_.samples_per_update(), &batch_);
+  const UpdateInfo info = agent_.Update(batch_, action_limits_.Penalty(update_limit_));
+  CheckFinite(info, counters_.step);
+  interval_.AddUpdate(info);
+  ++counters_.updates;
+}
+
+void RealTimeTrainer::EndInterval() {
+  const double now = Now();
+  metrics_writer_->Write(interval_.TakeRow(counters_, now - interval_start_));
+  interval_start_ = now;
+}
+
+ControlTiming RealTimeTrainer::timing() const {
+  ControlTiming t;
+  t.jitter_p50_ms = Percentile(lateness_ms_, 0.5);
+  t.jitter_p99_ms = Percentile(lateness_ms_, 0.99);
+  t.jitter_max_ms = lateness_ms_.empty() ? 0 : *std::max_element(lateness_ms_.begin(), lateness_ms_.end());
+  t.steps = static_cast<int64_t>(lateness_ms_.size());
+  t.missed_deadlines = missed_deadlines_;
+  return t;
+}
+
+double RealTimeTrainer::UpdatesPerStep() const {
+  const int64_t learning_steps =
+      counters_.step - std::max<int64_t>(session_start_step_, config_.train.start_training);
+  return learning_steps > 0 ? static_cast<double>(counters_.updates - session_start_updates_) / learning_steps
+                            : 0.0;
+}
+
+nlohmann::json RealTimeTrainer::TimingJson() const {
+  const ControlTiming t = timing();
+  nlohmann::json j;
+  j["control_jitter_p50_ms"] = t.jitter_p50_ms;
+  j["control_jitter_p99_ms"] = t.jitter_p99_ms;
+  j["control_jitter_max_ms"] = t.jitter_max_ms;
+  j["control_steps"] = t.steps;
+  j["missed_deadlines"] = t.missed_deadlines;
+  j["updates_per_step"] = UpdatesPerStep();
+  j["driver"] = DriverJson(driver_counters());
+  return j;
+}
+
+void RealTimeTrainer::SaveCheckpoint() {
+  CheckFiniteWeights(agent_, counters_.step);
+  nlohmann::json s;
+  s["format"] = kStateFormat;
+  s["real_time"] = true;
+  s["step"] = counters_.step;
+  AddCounters(counters_, s);
+  s["soft_limit"] = soft_limit_.SaveState();
+  s["surprise"] = surprise_.SaveState();
+  s["interval"] = interval_.SaveState();
+  s["timing"] = TimingJson();
+  checkpoints_.Save(counters_.step, [&](const std::filesystem::path& dir) {
+    SaveLearnerFiles(dir, agent_, buffer_, nullptr, s);
+  });
+}
+
+void RealTimeTrainer::Finish() {
+  SaveAgentNetworks(agent_, run_dir_ / kFinalFolder);
+  nlohmann::json summary = TimingJson();
+  summary["steps"] = counters_.step;
+  AddCounters(counters_, summary);
+  summary["shrinks"] = counters_.shrinks;
+  summary["resets"] = counters_.resets;
+  if (UsesSoftLimit(config_.limits)) summary["final_soft_limit"] = soft_limit_.value();
+  summary["env_steps_per_s"] = counters_.wall_seconds > 0 ? counters_.step / counters_.wall_seconds : 0;
+  WriteFileAtomically(run_dir_ / kSummaryFile, summary.dump(2) + "\n");
+}
+
+void RealTimeTrainer::ShowProgress(bool force) {
+  const double now = Now();
+  if (!force && now - last_progress_ < 1.0) return;
+  last_progress_ = now;
+  const ControlTiming t = timing();
+  char text[256];
+  std::snprintf(text, sizeof(text),
+                "step %lld/%d | %.2f updates/step | v %.2f m/s | A %.3f | falls %lld | jitter p99 %.2f ms | "
+                "missed %lld",
+                static_cast<long long>(counters_.step), config_.train.steps, UpdatesPerStep(), interval_.forward_velocity(),
+                soft_limit_.value(), static_cast<long long>(counters_.falls), t.jitter_p99_ms,
+                static_cast<long long>(t.missed_deadlines));
+  progress_.Show(text);
+}
+
+}  // namespace aprl
