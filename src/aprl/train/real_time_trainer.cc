@@ -214,7 +214,7 @@ void RealTimeTrainer::ControlLoop(const std::atomic<bool>& stop) {
   if (config_.real.control_priority > 0 && !SetRealtimePriority(config_.real.control_priority))
     log_("the control thread runs without real-time priority (needs root or CAP_SYS_NICE)");
   Go1Driver& driver = robot_.driver();
-  std::optional<Eigen::VectorXf> observation = StartEpisode("start", stop);
+  std::optional<Eigen::VectorXf> observation = StartEpisode("ready to start", stop);
   while (observation && !Halted(stop) && control_step_.load() < config_.train.steps) {
     std::string interruption;
     if (driver.paused()) interruption = "paused by the remote";

@@ -1,0 +1,101 @@
+// `aprl robot` as a user runs it, against the emulated Go1 in this process: a short real-time run writes
+// the run folder with the control timing and the driver's counters; bad starts leave nothing behind.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "aprl/robot/go1/go1_emulator.h"
+#include "testing/fresh_dir.h"
+#include "testing/run_aprl.h"
+
+namespace aprl {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Small networks and a short warm-up: a run of a few seconds.
+constexpr char kShortRun[] =
+    " --local-port 0 --host 127.0.0.1 --set agent.utd=2 --set agent.batch_size=32"
+    " --set agent.replay_capacity=1000 --set train.start_training=60 --set train.log_every=60"
+    " --set train.checkpoint_every=60";
+
+struct Emulator {
+  Emulator() : emulator(Settings()) { emulator.Start(); }
+  ~Emulator() { emulator.Stop(); }
+  static EmulatorSettings Settings() {
+    EmulatorSettings e;
+    e.port = 0;
+    e.sim.scene = std::string(APRL_SOURCE_DIR) + "/assets/go1/scene_flat.xml";
+    e.auto_reset = true;
+    return e;
+  }
+  std::string port() const { return std::to_string(emulator.port()); }
+  Go1Emulator emulator;
+};
+
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(RobotCommandTest, TrainsInRealTimeAndWritesTheRunFolder) {
+  Emulator e;
+  const std::filesystem::path dir = FreshDir("robot_run");
+  const CommandRun run =
+      RunAprl("robot --port " + e.port() + " --steps 120 --auto-reset --out " + dir.string() + kShortRun);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("run complete"));
+  const nlohmann::json summary = nlohmann::json::parse(ReadFile(dir / "summary.json"));
+  EXPECT_EQ(summary["steps"], 120);
+  for (const char* key : {"control_jitter_p50_ms", "control_jitter_p99_ms", "missed_deadlines", "updates_per_step"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  EXPECT_GT(summary["driver"]["received"].get<int64_t>(), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "final" / "actor.safetensors"));
+  EXPECT_THAT(ReadFile(dir / "config.toml"), HasSubstr("max_pitch_deg = 25.0"));  // the go1_real preset
+
+  // the same folder again is refused before anything in it changes
+  const std::string metrics = ReadFile(dir / "metrics.csv");
+  const CommandRun again =
+      RunAprl("robot --port " + e.port() + " --steps 120 --auto-reset --out " + dir.string() + kShortRun);
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_THAT(again.err, HasSubstr("--force"));
+  EXPECT_EQ(ReadFile(dir / "metrics.csv"), metrics);
+}
+
+TEST(RobotCommandTest, WithoutAutoResetTheOperatorIsAskedAndEndOfInputStops) {
+  Emulator e;
+  const std::filesystem::path dir = FreshDir("robot_operator");
+  const CommandRun run =
+      RunAprl("robot --port " + e.port() + " --steps 120 --out " + dir.string() + kShortRun + " < /dev/null");
+  EXPECT_EQ(run.exit_code, 130) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("press Enter"));
+  EXPECT_THAT(run.err, HasSubstr("aprl robot --resume"));
+}
+
+TEST(RobotCommandTest, NoRobotIsAClearErrorAndLeavesNoRunFolder) {
+  const std::filesystem::path dir = FreshDir("robot_nobody");
+  // a port nobody serves
+  const CommandRun run = RunAprl("robot --port 9 --set real.first_state_timeout=0.3 --out " + dir.string() +
+                                 kShortRun);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_THAT(run.err, HasSubstr("no state from the Go1 at 127.0.0.1:9 within 0.3 s"));
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+TEST(RobotCommandTest, BadOptionsExitTwo) {
+  const CommandRun resume = RunAprl("robot --resume somewhere --out elsewhere");
+  EXPECT_EQ(resume.exit_code, 2);
+  EXPECT_THAT(resume.err, HasSubstr("--resume continues a run with its own config.toml"));
+  const CommandRun size = RunAprl("robot --set real.state_size=810 --out x");
+  EXPECT_EQ(size.exit_code, 2);
+  EXPECT_THAT(size.err, HasSubstr("real.state_size = 810"));
+  EXPECT_EQ(RunAprl("robot --port 70000").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace aprl

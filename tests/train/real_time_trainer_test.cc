@@ -1,0 +1,201 @@
+// The real-time trainer against the emulated Go1 on loopback, in real time: the control period holds while
+// the learner runs at full speed or stalls, and a stopped run resumes its learning state.
+#include "aprl/train/real_time_trainer.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "aprl/core/error.h"
+#include "aprl/robot/go1/go1_emulator.h"
+#include "aprl/train/run_folder.h"
+#include "testing/fresh_dir.h"
+
+namespace aprl {
+namespace {
+
+using ::testing::HasSubstr;
+
+// The emulator stands the robot up after falls, as --auto-reset does.
+struct Emulator {
+  explicit Emulator(double packet_loss = 0) : emulator(Settings(packet_loss)) { emulator.Start(); }
+  ~Emulator() { emulator.Stop(); }
+  static EmulatorSettings Settings(double packet_loss) {
+    EmulatorSettings e;
+    e.port = 0;
+    e.sim.scene = std::string(APRL_SOURCE_DIR) + "/assets/go1/scene_flat.xml";
+    e.auto_reset = true;
+    e.faults.packet_loss = packet_loss;
+    return e;
+  }
+  Go1Emulator emulator;
+};
+
+// The go1_real preset aimed at `emulator`, `steps` long, learning after 100 steps.
+Config RunFor(const Go1Emulator& emulator, int steps, std::vector<std::string> overrides = {}) {
+  std::vector<std::string> all = {"real.host=127.0.0.1",
+                                  "real.port=" + std::to_string(emulator.port()),
+                                  "real.local_port=0",
+                                  "train.steps=" + std::to_string(steps),
+                                  "train.start_training=100",
+                                  "train.log_every=100",
+                                  "train.checkpoint_every=100",
+                                  "agent.replay_capacity=5000"};
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  return LoadConfig(std::string(APRL_SOURCE_DIR) + "/configs/go1_real.toml", all);
+}
+
+bool NoOperator(const std::string& request) {
+  ADD_FAILURE() << "the operator was asked: " << request;
+  return false;
+}
+
+struct Trained {
+  std::unique_ptr<RealTimeTrainer> trainer;
+  bool complete = false;
+};
+
+Trained Train(const Config& config, const std::filesystem::path& dir, const std::atomic<bool>& stop,
+              std::function<void(RealTimeTrainer&)> prepare = nullptr, bool resume = false) {
+  Trained t;
+  t.trainer = std::make_unique<RealTimeTrainer>(config, dir, [](const std::string&) {}, NoOperator,
+                                                RealTimeOptions{.auto_reset = true}, false);
+  t.trainer->Connect();
+  if (resume) {
+    t.trainer->ResumeFromCheckpoint();
+  } else {
+    CreateRunFolder(dir, config, false);
+  }
+  if (prepare) prepare(*t.trainer);
+  t.complete = t.trainer->Run(stop);
+  return t;
+}
+
+nlohmann::json ReadJson(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+TEST(RealTimeTrainerTest, HoldsTheControlPeriodForThirtySecondsWhileTheLearnerRunsAtFullSpeed) {
+  Emulator e;
+  // No ceiling on the learner's updates: it uses every cycle the CPU has.
+  const Config config = RunFor(e.emulator, 600, {"real.max_updates_per_step=0"});
+  const std::filesystem::path dir = FreshDir("real_time_thirty_seconds");
+  const std::atomic<bool> stop{false};
+  const auto start = std::chrono::steady_clock::now();
+  const Trained t = Train(config, dir, stop);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  ASSERT_TRUE(t.complete);
+  EXPECT_GE(seconds, 600 * 0.05);  // real time: 600 control periods, plus the stand-ups between episodes
+  const ControlTiming timing = t.trainer->timing();
+  EXPECT_EQ(timing.steps, 600);
+  EXPECT_EQ(timing.missed_deadlines, 0);
+  EXPECT_LT(timing.jitter_p99_ms, 5.0);
+  EXPECT_GT(t.trainer->counters().updates, 0);
+  EXPECT_EQ(t.trainer->driver_counters().received.rejected(), 0u);
+
+  const nlohmann::json summary = ReadJson(dir / kSummaryFile);
+  EXPECT_EQ(summary["steps"], 600);
+  EXPECT_EQ(summary["missed_deadlines"], 0);
+  EXPECT_LT(summary["control_jitter_p99_ms"].get<double>(), 5.0);
+  EXPECT_GE(summary["control_jitter_p99_ms"].get<double>(), summary["control_jitter_p50_ms"].get<double>());
+  EXPECT_GT(summary["updates_per_step"].get<double>(), 0.0);
+  EXPECT_GT(summary["driver"]["sent"].get<int64_t>(), 0);
+  EXPECT_TRUE(summary["driver"]["interventions"].contains("power_limit"));
+  EXPECT_TRUE(std::filesystem::exists(dir / kFinalFolder / "actor.safetensors"));
+  std::ifstream metrics(dir / kMetricsFile);
+  int lines = 0;
+  for (std::string line; std::getline(metrics, line);) ++lines;
+  EXPECT_EQ(lines, 1 + 6);  // the header and a row every 100 steps
+}
+
+TEST(RealTimeTrainerTest, ALearnerStallNeverDelaysTheControlThread) {
+  Emulator e;
+  const Config config = RunFor(e.emulator, 200, {"agent.utd=2", "agent.batch_size=32"});
+  const std::filesystem::path dir = FreshDir("real_time_stall");
+  const std::atomic<bool> stop{false};
+  int64_t stalled_at = -1;
+  const Trained t = Train(config, dir, stop, [&stalled_at](RealTimeTrainer& trainer) {
+    trainer.set_update_hook([&stalled_at, &trainer] {
+      if (stalled_at >= 0) return;
+      stalled_at = trainer.step();
+      std::this_thread::sleep_for(std::chrono::seconds(2));  // 40 control periods without the learner
+    });
+  });
+  ASSERT_TRUE(t.complete);
+  EXPECT_GE(stalled_at, 100);
+  const ControlTiming timing = t.trainer->timing();
+  EXPECT_EQ(timing.steps, 200);
+  EXPECT_EQ(timing.missed_deadlines, 0);
+  EXPECT_LT(timing.jitter_max_ms, 20.0);  // not one period lost to the stall
+  // the control thread kept acting during the stall: the learner found them all when it came back
+  EXPECT_EQ(t.trainer->step(), 200);
+}
+
+TEST(RealTimeTrainerTest, AStoppedRunResumesItsLearningStateUnderPacketLoss) {
+  Emulator e(/*packet_loss=*/0.1);
+  const Config config = RunFor(e.emulator, 300, {"agent.utd=2", "agent.batch_size=32"});
+  const std::filesystem::path dir = FreshDir("real_time_resume");
+  std::atomic<bool> stop{false};
+  Trained first = Train(config, dir, stop, [&stop](RealTimeTrainer& trainer) {
+    trainer.set_update_hook([&stop, &trainer] {
+      if (trainer.step() >= 150) stop = true;
+    });
+  });
+  ASSERT_FALSE(first.complete);
+  const int64_t stopped_at = first.trainer->step();
+  const int64_t updates = first.trainer->counters().updates;
+  EXPECT_GE(stopped_at, 150);
+  EXPECT_GT(updates, 0);
+  // 10% of the states lost: counted as dropped, rejected nowhere, and the control period held
+  const DriverCounters driver = first.trainer->driver_counters();
+  EXPECT_GT(driver.dropped, driver.received.accepted / 20);
+  EXPECT_LT(driver.dropped, driver.received.accepted / 5);
+  EXPECT_EQ(first.trainer->timing().missed_deadlines, 0);
+  first.trainer.reset();  // the link closes, as when the program ends
+
+  stop = false;
+  const Trained second = Train(config, dir, stop, nullptr, /*resume=*/true);
+  ASSERT_TRUE(second.complete);
+  EXPECT_EQ(second.trainer->step(), 300);
+  EXPECT_GT(second.trainer->counters().updates, updates);
+  EXPECT_EQ(second.trainer->timing().steps, 300 - stopped_at);  // this session's steps
+  const nlohmann::json summary = ReadJson(dir / kSummaryFile);
+  EXPECT_EQ(summary["steps"], 300);
+}
+
+TEST(RealTimeTrainerTest, RefusesTheFallCritic) {
+  Emulator e;
+  const Config config = RunFor(e.emulator, 10, {"safety.weight=1"});
+  try {
+    RealTimeTrainer trainer(config, FreshDir("real_time_refused"), [](const std::string&) {}, NoOperator, {},
+                            false);
+    FAIL() << "the fall critic was accepted";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("safety.weight"));
+  }
+}
+
+TEST(RealTimeTrainerTest, TheRobotSettingsComeFromRealAndRobot) {
+  Config config;
+  config.real.host = "10.0.0.7";
+  config.real.port = 9000;
+  config.real.state_size = 807;
+  config.real.max_power = 321;
+  config.robot.kp = 30;
+  config.robot.control_dt = 0.04;
+  const Go1RealSettings s = RealRobotSettings(config);
+  EXPECT_EQ(s.driver.robot_host, "10.0.0.7");
+  EXPECT_EQ(s.driver.robot_port, 9000);
+  EXPECT_EQ(s.driver.state_size, 807u);
+  EXPECT_DOUBLE_EQ(s.driver.safety.max_power, 321);
+  EXPECT_DOUBLE_EQ(s.driver.safety.kp, 30);
+  EXPECT_DOUBLE_EQ(s.driver.control_dt, 0.04);
+}
+
+}  // namespace
+}  // namespace aprl
