@@ -1,15 +1,19 @@
 #include "aprl/robot/velocity_estimator.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 namespace aprl {
 
 VelocityEstimator::VelocityEstimator(const VelocityEstimatorSettings& settings)
-    : settings_(settings), p_(settings.initial_covariance * Eigen::Matrix3d::Identity()) {}
+    : settings_(settings),
+      p_(settings.initial_covariance * Eigen::Matrix3d::Identity()),
+      support_(settings.robot_weight) {}
 
 void VelocityEstimator::Reset() {
   x_.setZero();
   z_.setZero();
+  support_ = settings_.robot_weight;
 }
 
 bool VelocityEstimator::KinematicVelocity(const RobotState& reading, Eigen::Vector3d* velocity) const {
@@ -37,9 +41,16 @@ const Eigen::Vector3d& VelocityEstimator::Step(const RobotState& reading, double
   const Eigen::Vector3d gravity_in_body =
       body_to_world.normalized().conjugate() * Eigen::Vector3d(0, 0, settings_.gravity);
   x_ += (reading.accelerometer - gravity_in_body) * dt;
-  p_ += settings_.process_noise * Eigen::Matrix3d::Identity();
+  const double share = settings_.noise_period > 0 ? dt / settings_.noise_period : 1.0;
+  p_ += settings_.process_noise * share * Eigen::Matrix3d::Identity();
 
-  KinematicVelocity(reading, &z_);  // keeps the previous measurement when no foot touches
+  support_ += std::min(1.0, dt / settings_.support_window) * (reading.foot_force.sum() - support_);
+  const bool feels_gravity = reading.accelerometer.norm() > 0.8 * settings_.gravity;  // not in flight
+  if (feels_gravity && support_ < settings_.support_fraction * settings_.robot_weight) {
+    z_.setZero();  // the trunk rests on the ground
+  } else {
+    KinematicVelocity(reading, &z_);  // keeps the previous measurement when no foot touches
+  }
   const Eigen::Matrix3d r = settings_.measurement_noise * Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d k = p_ * (p_ + r).inverse();
   x_ += k * (z_ - x_);

@@ -219,6 +219,8 @@ void AddRealKeys(ConfigSchema& s, RealSettings& c) {
               "velocity Kalman filter R");
   s.AddBool("real.estimator_include_rotation", &c.estimator_include_rotation,
             "add gyro × foot position to the leg-kinematics velocity");
+  s.AddDouble("real.estimator_support_fraction", &c.estimator_support_fraction, 0.0, 2.0,
+              "share of the weight on the feet below which the trunk rests on the ground; 0 = off");
   s.AddDouble("real.max_updates_per_step", &c.max_updates_per_step, 0.0, 1000.0,
               "learner ceiling in agent updates per environment step; 0 = none");
   s.AddDouble("real.reset_timeout", &c.reset_timeout, 0.1, 3600.0,

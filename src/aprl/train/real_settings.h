@@ -26,6 +26,9 @@ struct RealSettings {
   double estimator_process_noise = 0.0306;      // Kalman Q per step
   double estimator_measurement_noise = 0.00621;  // Kalman R
   bool estimator_include_rotation = true;        // gyro × foot position in the leg-kinematics velocity
+  // below this share of the robot's weight on the feet (with gravity felt) the trunk rests on the ground and
+  // the legs' velocity is taken as zero (see VelocityEstimatorSettings); 0 = off, the released estimator
+  double estimator_support_fraction = 0.5;
   // the learner's ceiling, in agent updates (each agent.utd critic steps) per environment step: it updates
   // as fast as it can up to this, so it never trains harder on the data than the method's ratio (e.g. while
   // the robot waits for the operator); 0 = no ceiling

@@ -95,9 +95,10 @@ Go1RealSettings RealRobotSettings(const Config& config) {
   d.safety.state_timeout = r.state_timeout;
   d.safety.target_timeout = r.target_timeout;
   d.remote.pause_threshold = r.pause_threshold;
-  s.estimator.process_noise = r.estimator_process_noise;
-  s.estimator.measurement_noise = r.estimator_measurement_noise;
-  s.estimator.include_rotation = r.estimator_include_rotation;
+  d.estimator.process_noise = r.estimator_process_noise;
+  d.estimator.measurement_noise = r.estimator_measurement_noise;
+  d.estimator.include_rotation = r.estimator_include_rotation;
+  d.estimator.support_fraction = r.estimator_support_fraction;
   s.stand_seconds = r.stand_seconds;
   s.first_state_timeout = r.first_state_timeout;
   return s;

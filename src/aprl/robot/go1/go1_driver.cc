@@ -5,6 +5,7 @@
 
 #include "aprl/core/percentile.h"
 #include "aprl/core/realtime_priority.h"
+#include "aprl/robot/go1/foot_force.h"
 
 namespace aprl {
 namespace {
@@ -29,7 +30,24 @@ std::string DriverModeName(DriverMode mode) {
   return "?";
 }
 
-Go1Driver::Go1Driver(const Go1DriverSettings& settings) : settings_(settings), socket_(settings.local_port) {
+RobotState ToRobotState(const LowState& s) {
+  RobotState r;
+  for (int j = 0; j < kNumJoints; ++j) {
+    r.joint_position[j] = s.motors[j].q;
+    r.joint_velocity[j] = s.motors[j].dq;
+    r.joint_torque[j] = s.motors[j].tau_est;
+  }
+  for (int i = 0; i < 4; ++i) r.orientation[i] = s.imu.quaternion[i];
+  for (int i = 0; i < 3; ++i) {
+    r.gyro[i] = s.imu.gyroscope[i];
+    r.accelerometer[i] = s.imu.accelerometer[i];
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) r.foot_force[leg] = FootForceNewtons(leg, s.foot_force[leg]);
+  return r;
+}
+
+Go1Driver::Go1Driver(const Go1DriverSettings& settings)
+    : settings_(settings), socket_(settings.local_port), estimator_(settings.estimator) {
   socket_.SetPeer(settings.robot_host, settings.robot_port);
   previous_target_ = target_ = hold_target_ = sit_from_ = NominalPose();
 }
@@ -95,7 +113,11 @@ void Go1Driver::ReceiveStates(double now) {
     counters_.received.Count(*n > buffer.size() ? PacketError::kWrongLength : error);
     if (!state) continue;
     if (last_tick_ && state->tick > *last_tick_ + 1) counters_.dropped += state->tick - *last_tick_ - 1;
+    // the robot's millisecond tick times the estimator's step (1 ms when nothing was lost)
+    const double dt = last_tick_ && state->tick > *last_tick_ ? 0.001 * (state->tick - *last_tick_) : 0.001;
     last_tick_ = state->tick;
+    velocity_sum_ += estimator_.Step(ToRobotState(*state), dt);
+    ++velocity_count_;
     const bool first = !state_;
     state_ = std::move(state);
     state_time_ = now;
@@ -210,6 +232,21 @@ std::optional<LowState> Go1Driver::LatestState(double* age_s) const {
   std::lock_guard lock(mutex_);
   if (age_s != nullptr) *age_s = state_ ? Now() - state_time_ : 0;
   return state_;
+}
+
+Eigen::Vector3d Go1Driver::TakeVelocity() {
+  std::lock_guard lock(mutex_);
+  const Eigen::Vector3d v = velocity_count_ > 0 ? Eigen::Vector3d(velocity_sum_ / velocity_count_) : estimator_.velocity();
+  velocity_sum_.setZero();
+  velocity_count_ = 0;
+  return v;
+}
+
+void Go1Driver::ResetVelocity() {
+  std::lock_guard lock(mutex_);
+  estimator_.Reset();
+  velocity_sum_.setZero();
+  velocity_count_ = 0;
 }
 
 void Go1Driver::ClearStop() {

@@ -18,6 +18,7 @@
 #include "aprl/robot/go1/low_state.h"
 #include "aprl/robot/go1/remote_control.h"
 #include "aprl/robot/go1/safety_layer.h"
+#include "aprl/robot/velocity_estimator.h"
 
 namespace aprl {
 
@@ -31,6 +32,8 @@ struct Go1DriverSettings {
   double control_dt = 0.05;               // the policy's period: a new target is blended in over it
   Go1SafetySettings safety;
   RemoteSettings remote;
+  // run on every valid state (1 kHz); its process noise is given per control_dt
+  VelocityEstimatorSettings estimator;
 };
 
 enum class DriverMode {
@@ -69,6 +72,11 @@ class Go1Driver {
   void SetTarget(const JointVector& target);
   // The newest valid state and how long ago it arrived, s; nullopt before the first.
   std::optional<LowState> LatestState(double* age_s = nullptr) const;
+  // The body-frame velocity estimate averaged over the states since the previous call (the latest
+  // estimate when none came), m/s.
+  Eigen::Vector3d TakeVelocity();
+  // Starts the velocity estimate from rest (a new episode, the robot standing).
+  void ResetVelocity();
   DriverMode mode() const { return mode_.load(); }
   // Whether the remote asks to pause collection (the trainer skips storing while it does).
   bool paused() const { return mode_.load() == DriverMode::kHolding; }
@@ -109,6 +117,9 @@ class Go1Driver {
   double target_time_ = -1;
   bool clear_requested_ = false;
   std::optional<Intervention> stop_reason_;
+  VelocityEstimator estimator_;
+  Eigen::Vector3d velocity_sum_ = Eigen::Vector3d::Zero();
+  int velocity_count_ = 0;
   DriverCounters counters_;
   std::vector<double> jitter_ms_;  // ring of recent wake-up latenesses
   size_t jitter_next_ = 0;
@@ -120,5 +131,9 @@ class Go1Driver {
   JointVector sit_from_;
   std::optional<uint32_t> last_tick_;
 };
+
+// The RobotState of a low state (joint order of go1_constants.h: motors 0..11; calibrated foot forces);
+// the body velocity is left at zero.
+RobotState ToRobotState(const LowState& state);
 
 }  // namespace aprl

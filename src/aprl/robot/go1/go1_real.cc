@@ -6,12 +6,17 @@
 #include <thread>
 
 #include "aprl/core/percentile.h"
-#include "aprl/robot/go1/foot_force.h"
 
 namespace aprl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The estimator runs on every state, with the released code's process noise per control period.
+Go1DriverSettings WithEstimatorPeriod(Go1DriverSettings driver) {
+  driver.estimator.noise_period = driver.control_dt;
+  return driver;
+}
 
 Clock::duration Seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
@@ -19,34 +24,17 @@ Clock::duration Seconds(double s) {
 
 }  // namespace
 
-RobotState ToRobotState(const LowState& s) {
-  RobotState r;
-  for (int j = 0; j < kNumJoints; ++j) {
-    r.joint_position[j] = s.motors[j].q;
-    r.joint_velocity[j] = s.motors[j].dq;
-    r.joint_torque[j] = s.motors[j].tau_est;
-  }
-  for (int i = 0; i < 4; ++i) r.orientation[i] = s.imu.quaternion[i];
-  for (int i = 0; i < 3; ++i) {
-    r.gyro[i] = s.imu.gyroscope[i];
-    r.accelerometer[i] = s.imu.accelerometer[i];
-  }
-  for (int leg = 0; leg < kNumLegs; ++leg) r.foot_force[leg] = FootForceNewtons(leg, s.foot_force[leg]);
-  return r;
-}
-
 Go1Real::Go1Real(const Go1RealSettings& settings)
-    : settings_(settings), driver_(settings.driver), estimator_(settings.estimator) {
+    : settings_(settings), driver_(WithEstimatorPeriod(settings.driver)) {
   driver_.Start();
-  start_ = deadline_ = last_read_ = Clock::now();
+  start_ = deadline_ = Clock::now();
 }
 
-RobotState Go1Real::Read(double dt) {
+RobotState Go1Real::Read() {
   const std::optional<LowState> state = driver_.LatestState();
   RobotState r = state ? ToRobotState(*state) : RobotState{};
-  r.body_velocity = estimator_.Step(r, dt);
+  r.body_velocity = driver_.TakeVelocity();
   r.time = std::chrono::duration<double>(Clock::now() - start_).count();
-  last_read_ = Clock::now();
   return r;
 }
 
@@ -74,8 +62,8 @@ RobotState Go1Real::Reset(const JointVector& pose) {
     deadline_ += Seconds(control_dt());
     std::this_thread::sleep_until(deadline_);
   }
-  estimator_.Reset();
-  return Read(control_dt());
+  driver_.ResetVelocity();
+  return Read();
 }
 
 void Go1Real::WaitUntilDeadline() {
@@ -95,8 +83,7 @@ RobotState Go1Real::Act(const JointVector& target) {
   driver_.SetTarget(target);
   WaitUntilDeadline();
   ++steps_;
-  const double dt = std::chrono::duration<double>(Clock::now() - last_read_).count();
-  return Read(dt);
+  return Read();
 }
 
 ControlTiming Go1Real::timing() const {

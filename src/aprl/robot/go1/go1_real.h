@@ -1,5 +1,5 @@
-// The real Go1 (or its emulator) behind the Robot interface: the driver's 500 Hz link underneath, the
-// velocity estimator for the body velocity, and a steady 20 Hz schedule: Act sends the target at once and
+// The real Go1 (or its emulator) behind the Robot interface: the driver's 500 Hz link underneath (and its
+// velocity estimate from every state), and a steady 20 Hz schedule: Act sends the target at once and
 // returns the reading at the next control deadline, counting the deadlines it missed.
 #pragma once
 
@@ -9,13 +9,11 @@
 
 #include "aprl/robot/go1/go1_driver.h"
 #include "aprl/robot/robot.h"
-#include "aprl/robot/velocity_estimator.h"
 
 namespace aprl {
 
 struct Go1RealSettings {
-  Go1DriverSettings driver;
-  VelocityEstimatorSettings estimator;
+  Go1DriverSettings driver;  // its estimator gives the body velocity
   double stand_seconds = 1.0;        // Reset blends from the measured pose to the requested one over this
   double first_state_timeout = 2.0;  // s Reset waits for the robot's first state
 };
@@ -48,18 +46,14 @@ class Go1Real : public Robot {
   int64_t missed_deadlines() const { return missed_; }
 
  private:
-  RobotState Read(double dt);
+  RobotState Read();
   void WaitUntilDeadline();
 
   Go1RealSettings settings_;
   Go1Driver driver_;
-  VelocityEstimator estimator_;
-  std::chrono::steady_clock::time_point start_, deadline_, last_read_;
+  std::chrono::steady_clock::time_point start_, deadline_;
   std::vector<double> jitter_ms_;
   int64_t steps_ = 0, missed_ = 0;
 };
-
-// The RobotState of a low state (joint order of go1_constants.h: motors 0..11).
-RobotState ToRobotState(const LowState& state);
 
 }  // namespace aprl
