@@ -52,7 +52,8 @@ TEST(RobotCommandTest, TrainsInRealTimeAndWritesTheRunFolder) {
   EXPECT_THAT(run.out, HasSubstr("run complete"));
   const nlohmann::json summary = nlohmann::json::parse(ReadFile(dir / "summary.json"));
   EXPECT_EQ(summary["steps"], 120);
-  for (const char* key : {"control_jitter_p50_ms", "control_jitter_p99_ms", "missed_deadlines", "updates_per_step"})
+  for (const char* key :
+       {"control_jitter_p50_ms", "control_jitter_p99_ms", "missed_deadlines", "updates_per_step"})
     EXPECT_TRUE(summary.contains(key)) << key;
   EXPECT_GT(summary["driver"]["received"].get<int64_t>(), 0);
   EXPECT_TRUE(std::filesystem::exists(dir / "final" / "actor.safetensors"));
@@ -80,8 +81,8 @@ TEST(RobotCommandTest, WithoutAutoResetTheOperatorIsAskedAndEndOfInputStops) {
 TEST(RobotCommandTest, NoRobotIsAClearErrorAndLeavesNoRunFolder) {
   const std::filesystem::path dir = FreshDir("robot_nobody");
   // a port nobody serves
-  const CommandRun run = RunAprl("robot --port 9 --set real.first_state_timeout=0.3 --out " + dir.string() +
-                                 kShortRun);
+  const CommandRun run =
+      RunAprl("robot --port 9 --set real.first_state_timeout=0.3 --out " + dir.string() + kShortRun);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_THAT(run.err, HasSubstr("no state from the Go1 at 127.0.0.1:9 within 0.3 s"));
   EXPECT_FALSE(std::filesystem::exists(dir));

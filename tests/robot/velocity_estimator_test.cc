@@ -119,5 +119,53 @@ TEST(VelocityEstimatorTest, AccelerometerAloneIntegratesBetweenContacts) {
   EXPECT_EQ(estimator.velocity(), Eigen::Vector3d::Zero());
 }
 
+// A robot kneeling on its trunk (40% of its weight on the feet, gravity felt) paddles its legs: the legs
+// would report motion, the support check reports rest.
+TEST(VelocityEstimatorTest, ATrunkRestingOnTheGroundIsAtRest) {
+  RobotState kneeling;
+  kneeling.joint_position = NominalPose();
+  kneeling.joint_velocity.setConstant(3.0);
+  kneeling.foot_force.setConstant(0.4 * 117.6 / 4);  // each foot above the 10 N contact threshold
+  kneeling.accelerometer = Eigen::Vector3d(0, 0, 9.81);
+  VelocityEstimatorSettings released;
+  VelocityEstimatorSettings checked;
+  checked.support_fraction = 0.5;
+  VelocityEstimator without(released), with(checked);
+  for (int i = 0; i < 20; ++i) {
+    without.Step(kneeling, 0.05);
+    with.Step(kneeling, 0.05);
+  }
+  EXPECT_GT(without.velocity().norm(), 0.5);
+  EXPECT_LT(with.velocity().norm(), 1e-6);
+  // standing on its feet, the same check lets the legs speak
+  RobotState standing = kneeling;
+  standing.foot_force.setConstant(117.6 / 4);
+  VelocityEstimator on_feet(checked);
+  for (int i = 0; i < 20; ++i) on_feet.Step(standing, 0.05);
+  EXPECT_NEAR((on_feet.velocity() - without.velocity()).norm(), 0.0, 1e-9);
+}
+
+// With noise_period the filter run on 1 ms steps adds the released code's process noise per 50 ms, not per
+// step, so one 1 ms sample of the legs moves the estimate far less than the released per-step noise would.
+TEST(VelocityEstimatorTest, TheNoisePeriodSpreadsTheProcessNoiseOverTheSteps) {
+  RobotState standing;
+  standing.joint_position = NominalPose();
+  standing.foot_force.setConstant(30);
+  standing.accelerometer = Eigen::Vector3d(0, 0, 9.81);
+  RobotState moving = standing;
+  moving.joint_velocity.setConstant(1.0);
+  VelocityEstimatorSettings spread_settings;
+  spread_settings.noise_period = 0.05;
+  VelocityEstimator per_step((VelocityEstimatorSettings())), spread(spread_settings);
+  for (int i = 0; i < 50; ++i) {
+    per_step.Step(standing, 0.001);
+    spread.Step(standing, 0.001);
+  }
+  const double fast = per_step.Step(moving, 0.001).norm();
+  const double slow = spread.Step(moving, 0.001).norm();
+  EXPECT_GT(slow, 0.0);
+  EXPECT_GT(fast, 2 * slow);
+}
+
 }  // namespace
 }  // namespace aprl

@@ -36,14 +36,11 @@ struct Emulator {
 
 // The go1_real preset aimed at `emulator`, `steps` long, learning after 100 steps.
 Config RunFor(const Go1Emulator& emulator, int steps, std::vector<std::string> overrides = {}) {
-  std::vector<std::string> all = {"real.host=127.0.0.1",
-                                  "real.port=" + std::to_string(emulator.port()),
-                                  "real.local_port=0",
-                                  "train.steps=" + std::to_string(steps),
-                                  "train.start_training=100",
-                                  "train.log_every=100",
-                                  "train.checkpoint_every=100",
-                                  "agent.replay_capacity=5000"};
+  std::vector<std::string> all = {
+      "real.host=127.0.0.1",        "real.port=" + std::to_string(emulator.port()),
+      "real.local_port=0",          "train.steps=" + std::to_string(steps),
+      "train.start_training=100",   "train.log_every=100",
+      "train.checkpoint_every=100", "agent.replay_capacity=5000"};
   all.insert(all.end(), overrides.begin(), overrides.end());
   return LoadConfig(std::string(APRL_SOURCE_DIR) + "/configs/go1_real.toml", all);
 }
@@ -61,8 +58,8 @@ struct Trained {
 Trained Train(const Config& config, const std::filesystem::path& dir, const std::atomic<bool>& stop,
               std::function<void(RealTimeTrainer&)> prepare = nullptr, bool resume = false) {
   Trained t;
-  t.trainer = std::make_unique<RealTimeTrainer>(config, dir, [](const std::string&) {}, NoOperator,
-                                                RealTimeOptions{.auto_reset = true}, false);
+  t.trainer = std::make_unique<RealTimeTrainer>(
+      config, dir, [](const std::string&) {}, NoOperator, RealTimeOptions{.auto_reset = true}, false);
   t.trainer->Connect();
   if (resume) {
     t.trainer->ResumeFromCheckpoint();
@@ -172,8 +169,8 @@ TEST(RealTimeTrainerTest, RefusesTheFallCritic) {
   Emulator e;
   const Config config = RunFor(e.emulator, 10, {"safety.weight=1"});
   try {
-    RealTimeTrainer trainer(config, FreshDir("real_time_refused"), [](const std::string&) {}, NoOperator, {},
-                            false);
+    RealTimeTrainer trainer(
+        config, FreshDir("real_time_refused"), [](const std::string&) {}, NoOperator, {}, false);
     FAIL() << "the fall critic was accepted";
   } catch (const InputError& error) {
     EXPECT_THAT(error.what(), HasSubstr("safety.weight"));

@@ -81,8 +81,8 @@ void TrainOnRobot(const RobotOptions& o) {
   } else {
     CreateRunFolder(run_dir, config, o.force);
   }
-  Log("real-time training " + std::to_string(config.train.steps) + " steps on the Go1 at " + config.real.host +
-      ":" + std::to_string(config.real.port) + " into " + run_dir.string());
+  Log("real-time training " + std::to_string(config.train.steps) + " steps on the Go1 at " +
+      config.real.host + ":" + std::to_string(config.real.port) + " into " + run_dir.string());
   if (!trainer.Run(stop)) std::exit(130);
   std::cout << "run complete: " << run_dir.string() << " (metrics.csv, summary.json, final/)\n";
 }
@@ -95,10 +95,12 @@ void AddRobotCommand(CLI::App& app) {
       app.add_subcommand("robot", "Train on the Go1 (or aprl emulate-go1) in real time over its UDP link");
   AddConfigOptions(command, &o->config);
   command->add_option("--host", o->host, "the robot's address (sets real.host)");
-  command->add_option("--port", o->port, "the robot's UDP port (sets real.port)")->check(CLI::Range(1, 65535));
+  command->add_option("--port", o->port, "the robot's UDP port (sets real.port)")
+      ->check(CLI::Range(1, 65535));
   command->add_option("--local-port", o->local_port, "our UDP port, 0: any free one (sets real.local_port)")
       ->check(CLI::Range(0, 65535));
-  command->add_option("--steps", o->steps, "environment steps (sets train.steps)")->check(CLI::PositiveNumber);
+  command->add_option("--steps", o->steps, "environment steps (sets train.steps)")
+      ->check(CLI::PositiveNumber);
   command->add_option("--seed", o->seed, "run seed (sets run.seed)")->check(CLI::NonNegativeNumber);
   command->add_option("--out", o->out, "run folder (default runs/go1_real_s<seed>)");
   command->add_option("--resume", o->resume, "continue the run in this folder from its newest checkpoint");
@@ -109,8 +111,9 @@ void AddRobotCommand(CLI::App& app) {
   command->callback([o] {
     if (!o->resume.empty() && (!o->out.empty() || !o->config.path.empty() || !o->config.scenario.empty() ||
                                !o->config.overrides.empty())) {
-      throw InputError("--resume continues a run with its own config.toml: drop --out, --config, --scenario "
-                       "and --set (--host, --port, --local-port and --steps may change)");
+      throw InputError(
+          "--resume continues a run with its own config.toml: drop --out, --config, --scenario "
+          "and --set (--host, --port, --local-port and --steps may change)");
     }
     TrainOnRobot(*o);
   });

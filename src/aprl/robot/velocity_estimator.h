@@ -10,7 +10,7 @@
 namespace aprl {
 
 struct VelocityEstimatorSettings {
-  double process_noise = 0.0306;       // Q = q·I per step (the released code's, not scaled by dt)
+  double process_noise = 0.0306;  // Q = q·I per step (the released code's, not scaled by dt)
   // > 0: q is per this many seconds and a step of dt adds q·dt/noise_period, so the filter run on every
   // 1 kHz state has the released code's noise per 50 ms policy step; 0: per step, as released
   double noise_period = 0;

@@ -6,7 +6,7 @@
 
 #include "aprl/agent/agent_state.h"
 #include "aprl/core/atomic_file.h"
-#include "aprl/core/error.h"
+#include "aprl/train/run_action_limits.h"
 
 namespace aprl {
 namespace {
@@ -60,6 +60,32 @@ void ReadCounters(const nlohmann::json& j, RunCounters& c) {
   c.updates = j.at("updates").get<int64_t>();
   c.sim_warnings = j.value("sim_warnings", int64_t{0});  // absent in checkpoints before it existed
   c.wall_seconds = j.at("wall_seconds").get<double>();
+}
+
+void AddLearningState(const SoftLimit& soft_limit, const DynamicsSurprise& surprise,
+                      const IntervalMetrics& interval, nlohmann::json& j) {
+  j["soft_limit"] = soft_limit.SaveState();
+  j["surprise"] = surprise.SaveState();
+  j["interval"] = interval.SaveState();
+}
+
+void RestoreLearningState(const nlohmann::json& j, SoftLimit& soft_limit, DynamicsSurprise& surprise,
+                          IntervalMetrics& interval) {
+  soft_limit.RestoreState(j.at("soft_limit").get<std::vector<double>>());
+  surprise.RestoreState(j.at("surprise").get<std::vector<double>>());
+  interval.RestoreState(j.at("interval").get<std::vector<double>>());
+}
+
+nlohmann::json RunSummary(const RunCounters& counters, const SoftLimit& soft_limit,
+                          const LimitsSettings& limits) {
+  nlohmann::json summary;
+  summary["steps"] = counters.step;
+  AddCounters(counters, summary);
+  summary["shrinks"] = counters.shrinks;
+  summary["resets"] = counters.resets;
+  if (UsesSoftLimit(limits)) summary["final_soft_limit"] = soft_limit.value();
+  summary["env_steps_per_s"] = counters.wall_seconds > 0 ? counters.step / counters.wall_seconds : 0;
+  return summary;
 }
 
 void CheckFinite(const UpdateInfo& info, int64_t step) {

@@ -10,6 +10,9 @@
 #include "aprl/agent/droq_agent.h"
 #include "aprl/agent/replay_buffer.h"
 #include "aprl/agent/safety_critic.h"
+#include "aprl/core/error.h"
+#include "aprl/limits/dynamics_surprise.h"
+#include "aprl/limits/soft_limit.h"
 #include "aprl/train/interval_metrics.h"
 
 namespace aprl {
@@ -36,6 +39,28 @@ std::filesystem::path StateFilePath(const std::filesystem::path& checkpoint);
 void AddCounters(const RunCounters& counters, nlohmann::json& j);
 // Reads what AddCounters wrote (and "step"); nlohmann::json::exception when a key is missing.
 void ReadCounters(const nlohmann::json& j, RunCounters& counters);
+
+// The learning state a checkpoint's document holds besides the counters: the soft limit, the surprise
+// statistics and the metrics of the interval in progress.
+void AddLearningState(const SoftLimit& soft_limit, const DynamicsSurprise& surprise,
+                      const IntervalMetrics& interval, nlohmann::json& j);
+void RestoreLearningState(const nlohmann::json& j, SoftLimit& soft_limit, DynamicsSurprise& surprise,
+                          IntervalMetrics& interval);
+// summary.json of a finished run: the counters, the shrinks and resets, the final A and the step rate.
+nlohmann::json RunSummary(const RunCounters& counters, const SoftLimit& soft_limit,
+                          const LimitsSettings& limits);
+
+// Runs `read` on a state document; a missing key or bad value becomes an InputError naming `origin`.
+template <typename Read>
+void ReadState(const std::string& origin, Read read) {
+  try {
+    read();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(origin + ": " + e.what());
+  } catch (const InputError& e) {
+    throw InputError(origin + ": " + e.what());
+  }
+}
 
 // TrainingDiverged when a loss of `info` is not finite at `step`.
 void CheckFinite(const UpdateInfo& info, int64_t step);

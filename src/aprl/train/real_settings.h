@@ -10,20 +10,20 @@
 namespace aprl {
 
 struct RealSettings {
-  std::string host = go1::kRobotAddress;     // the Go1's low-level address
-  int port = go1::kRobotPort;            // its UDP port
-  int local_port = go1::kLocalPort;      // ours (0: any free port)
-  int state_size = go1::kStateSize;      // state packet length: 820, or 807 for the shorter firmware form
-  int driver_priority = 80;             // SCHED_FIFO priority of the 500 Hz driver thread (0: normal)
-  int control_priority = 70;            // SCHED_FIFO priority of the 20 Hz control thread (0: normal)
-  double stand_seconds = 1.0;           // each episode starts by blending to the nominal pose over this, s
-  double first_state_timeout = 2.0;     // s to wait for the robot's first state
-  double max_power = 500.0;             // W of Σ|τ·q̇|: above, damping
-  double max_temperature = 60.0;        // °C: above, sit down and wait for the operator
-  double state_timeout = 0.020;         // s without a valid state: damping
-  double target_timeout = 0.200;        // s without a new target: damping
-  double pause_threshold = 0.5;         // the remote's right stick up past this pauses collection
-  double estimator_process_noise = 0.0306;      // Kalman Q per step
+  std::string host = go1::kRobotAddress;  // the Go1's low-level address
+  int port = go1::kRobotPort;             // its UDP port
+  int local_port = go1::kLocalPort;       // ours (0: any free port)
+  int state_size = go1::kStateSize;       // state packet length: 820, or 807 for the shorter firmware form
+  int driver_priority = 80;               // SCHED_FIFO priority of the 500 Hz driver thread (0: normal)
+  int control_priority = 70;              // SCHED_FIFO priority of the 20 Hz control thread (0: normal)
+  double stand_seconds = 1.0;             // each episode starts by blending to the nominal pose over this, s
+  double first_state_timeout = 2.0;       // s to wait for the robot's first state
+  double max_power = 500.0;               // W of Σ|τ·q̇|: above, damping
+  double max_temperature = 60.0;          // °C: above, sit down and wait for the operator
+  double state_timeout = 0.020;           // s without a valid state: damping
+  double target_timeout = 0.200;          // s without a new target: damping
+  double pause_threshold = 0.5;           // the remote's right stick up past this pauses collection
+  double estimator_process_noise = 0.0306;       // Kalman Q per step
   double estimator_measurement_noise = 0.00621;  // Kalman R
   bool estimator_include_rotation = true;        // gyro × foot position in the leg-kinematics velocity
   // below this share of the robot's weight on the feet (with gravity felt) the trunk rests on the ground and

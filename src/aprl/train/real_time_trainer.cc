@@ -26,9 +26,10 @@ double Now() { return std::chrono::duration<double>(Clock::now().time_since_epoc
 
 const Config& CheckedForRealRobot(const Config& config) {
   if (config.safety.weight > 0) {
-    throw InputError("safety.weight = " + std::to_string(config.safety.weight) +
-                     ": the fall critic (safety_critic preset) trains in simulation only; use safety.weight = 0 "
-                     "with `aprl robot`");
+    throw InputError(
+        "safety.weight = " + std::to_string(config.safety.weight) +
+        ": the fall critic (safety_critic preset) trains in simulation only; use safety.weight = 0 "
+        "with `aprl robot`");
   }
   return config;
 }
@@ -113,13 +114,15 @@ RealTimeTrainer::RealTimeTrainer(const Config& config, const std::filesystem::pa
       prompt_(std::move(prompt)),
       options_(options),
       robot_(RealRobotSettings(config)),
-      task_(robot_, config.task, config.reward, config.robot.control_dt, static_cast<uint64_t>(config.run.seed)),
+      task_(robot_, config.task, config.reward, config.robot.control_dt,
+            static_cast<uint64_t>(config.run.seed)),
       control_limits_(RunActionLimits(config.limits, task_.action_pipeline().rescale())),
       control_actor_(kObservationDim, kActionDim, config.agent),
       explore_rng_(static_cast<uint64_t>(config.run.seed), "real.explore"),
       warmup_rng_(static_cast<uint64_t>(config.run.seed), "real.warmup"),
       agent_(kObservationDim, kActionDim, config.agent, static_cast<uint64_t>(config.run.seed)),
-      buffer_(config.agent.replay_capacity, kObservationDim, kActionDim, static_cast<uint64_t>(config.run.seed)),
+      buffer_(config.agent.replay_capacity, kObservationDim, kActionDim,
+              static_cast<uint64_t>(config.run.seed)),
       soft_limit_(config.limits),
       action_limits_(RunActionLimits(config.limits, task_.action_pipeline().rescale())),
       surprise_(config.limits, kObservationDim),
@@ -143,18 +146,12 @@ int64_t RealTimeTrainer::ResumeFromCheckpoint() {
   if (latest) {
     const nlohmann::json s = LoadLearnerFiles(*latest, agent_, buffer_, nullptr);
     const std::string origin = StateFilePath(*latest).string();
-    try {
+    ReadState(origin, [&] {
       if (s.at("format").get<int>() != kStateFormat || !s.value("real_time", false))
         throw InputError("not a checkpoint of `aprl robot`");
       ReadCounters(s, counters_);
-      soft_limit_.RestoreState(s.at("soft_limit").get<std::vector<double>>());
-      surprise_.RestoreState(s.at("surprise").get<std::vector<double>>());
-      interval_.RestoreState(s.at("interval").get<std::vector<double>>());
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(origin + ": " + e.what());
-    } catch (const InputError& e) {
-      throw InputError(origin + ": " + e.what());
-    }
+      RestoreLearningState(s, soft_limit_, surprise_, interval_);
+    });
     counters_.shrinks = soft_limit_.shrinks();
     counters_.resets = soft_limit_.resets();
     soft_limit_value_ = soft_limit_.value();
@@ -282,7 +279,7 @@ Eigen::VectorXf RealTimeTrainer::ChooseAction(const Eigen::VectorXf& observation
 }
 
 std::optional<Eigen::VectorXf> RealTimeTrainer::StartEpisode(const std::string& why,
-                                                              const std::atomic<bool>& stop) {
+                                                             const std::atomic<bool>& stop) {
   episode_return_ = 0;
   episode_length_ = 0;
   Go1Driver& driver = robot_.driver();
@@ -335,16 +332,17 @@ bool RealTimeTrainer::MayUpdate() const {
   const int64_t learning_steps = counters_.step - config_.train.start_training;
   if (learning_steps < 0 || buffer_.size() == 0) return false;
   const double ceiling = config_.real.max_updates_per_step;
-  return ceiling <= 0 || static_cast<double>(counters_.updates) < ceiling * static_cast<double>(learning_steps);
+  return ceiling <= 0 ||
+         static_cast<double>(counters_.updates) < ceiling * static_cast<double>(learning_steps);
 }
 
 void RealTimeTrainer::Absorb(const Transition& t) {
   if (t.is_step) {
     buffer_.Insert(t.observation.data(), t.action.data(), t.reward, t.discount, t.next_observation.data());
     double newest_error = 0;
-    const double signal =
-        SurpriseSignal(config_.limits, config_.train, {t.observation, t.action, t.next_observation, t.fell, counters_.step},
-                       agent_.dynamics(), buffer_, surprise_, &newest_error);
+    const double signal = SurpriseSignal(
+        config_.limits, config_.train, {t.observation, t.action, t.next_observation, t.fell, counters_.step},
+        agent_.dynamics(), buffer_, surprise_, &newest_error);
     interval_.AddDynamicsError(newest_error);
     const SoftLimitEvent event = soft_limit_.Observe(signal, t.fell, config_.agent.utd);
     update_limit_ = event.soft_limit;
@@ -425,9 +423,7 @@ void RealTimeTrainer::SaveCheckpoint() {
   s["real_time"] = true;
   s["step"] = counters_.step;
   AddCounters(counters_, s);
-  s["soft_limit"] = soft_limit_.SaveState();
-  s["surprise"] = surprise_.SaveState();
-  s["interval"] = interval_.SaveState();
+  AddLearningState(soft_limit_, surprise_, interval_, s);
   s["timing"] = TimingJson();
   checkpoints_.Save(counters_.step, [&](const std::filesystem::path& dir) {
     SaveLearnerFiles(dir, agent_, buffer_, nullptr, s);
@@ -436,13 +432,8 @@ void RealTimeTrainer::SaveCheckpoint() {
 
 void RealTimeTrainer::Finish() {
   SaveAgentNetworks(agent_, run_dir_ / kFinalFolder);
-  nlohmann::json summary = TimingJson();
-  summary["steps"] = counters_.step;
-  AddCounters(counters_, summary);
-  summary["shrinks"] = counters_.shrinks;
-  summary["resets"] = counters_.resets;
-  if (UsesSoftLimit(config_.limits)) summary["final_soft_limit"] = soft_limit_.value();
-  summary["env_steps_per_s"] = counters_.wall_seconds > 0 ? counters_.step / counters_.wall_seconds : 0;
+  nlohmann::json summary = RunSummary(counters_, soft_limit_, config_.limits);
+  summary.update(TimingJson());
   WriteFileAtomically(run_dir_ / kSummaryFile, summary.dump(2) + "\n");
 }
 
@@ -455,9 +446,9 @@ void RealTimeTrainer::ShowProgress(bool force) {
   std::snprintf(text, sizeof(text),
                 "step %lld/%d | %.2f updates/step | v %.2f m/s | A %.3f | falls %lld | jitter p99 %.2f ms | "
                 "missed %lld",
-                static_cast<long long>(counters_.step), config_.train.steps, UpdatesPerStep(), interval_.forward_velocity(),
-                soft_limit_.value(), static_cast<long long>(counters_.falls), t.jitter_p99_ms,
-                static_cast<long long>(t.missed_deadlines));
+                static_cast<long long>(counters_.step), config_.train.steps, UpdatesPerStep(),
+                interval_.forward_velocity(), soft_limit_.value(), static_cast<long long>(counters_.falls),
+                t.jitter_p99_ms, static_cast<long long>(t.missed_deadlines));
   progress_.Show(text);
 }
 

@@ -14,7 +14,9 @@ ActionLimits RunActionLimits(const LimitsSettings& settings, const ActionRescale
   return ActionLimits(settings, Span(rescale.lower()), Span(rescale.upper()));
 }
 
-bool UsesSoftLimit(const LimitsSettings& settings) { return settings.mode == "soft" || settings.mode == "hard"; }
+bool UsesSoftLimit(const LimitsSettings& settings) {
+  return settings.mode == "soft" || settings.mode == "hard";
+}
 
 double SurpriseSignal(const LimitsSettings& limits, const TrainSettings& train, const NewestTransition& t,
                       const DynamicsModel& model, const ReplayBuffer& buffer, DynamicsSurprise& surprise,

@@ -1,8 +1,6 @@
 #include "aprl/train/trainer.h"
 
 #include <chrono>
-#include <cmath>
-#include <fstream>
 #include <limits>
 
 #include "aprl/agent/agent_state.h"
@@ -129,7 +127,8 @@ void Trainer::Step() {
   counters_.resets = soft_limit_.resets();
 
   interval_.AddStep(result.diagnostics.forward_velocity, result.reward_terms,
-                    UsesSoftLimit(config_.limits) ? soft_limit : std::numeric_limits<double>::quiet_NaN(), action);
+                    UsesSoftLimit(config_.limits) ? soft_limit : std::numeric_limits<double>::quiet_NaN(),
+                    action);
   episode_return_ += result.reward;
   ++episode_length_;
   ++counters_.step;
@@ -225,16 +224,14 @@ nlohmann::json Trainer::StateJson() const {
   s["observation"] = std::vector<float>(observation_.data(), observation_.data() + observation_.size());
   s["robot"] = robot_.SaveState();
   s["task"] = task_.SaveState();
-  s["soft_limit"] = soft_limit_.SaveState();
-  s["surprise"] = surprise_.SaveState();
-  s["interval"] = interval_.SaveState();
+  AddLearningState(soft_limit_, surprise_, interval_, s);
   s["warmup_rng"] = warmup_rng_.state();
   return s;
 }
 
 void Trainer::RestoreStateJson(const nlohmann::json& s, const std::string& origin, bool environment) {
-  try {
-    if (s.at("format").get<int>() != kStateFormat) throw InputError(origin + ": unknown state format");
+  ReadState(origin, [&] {
+    if (s.at("format").get<int>() != kStateFormat) throw InputError("unknown state format");
     ReadCounters(s, counters_);
     if (environment) {
       episode_return_ = s.at("episode_return").get<double>();
@@ -244,15 +241,9 @@ void Trainer::RestoreStateJson(const nlohmann::json& s, const std::string& origi
       robot_.RestoreState(s.at("robot").get<std::vector<double>>());
       task_.RestoreState(s.at("task").get<std::vector<double>>());
     }
-    soft_limit_.RestoreState(s.at("soft_limit").get<std::vector<double>>());
-    surprise_.RestoreState(s.at("surprise").get<std::vector<double>>());
-    interval_.RestoreState(s.at("interval").get<std::vector<double>>());
+    RestoreLearningState(s, soft_limit_, surprise_, interval_);
     warmup_rng_.set_state(s.at("warmup_rng").get<Rng::State>());
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(origin + ": " + e.what());
-  } catch (const InputError& e) {
-    throw InputError(origin + ": " + e.what());
-  }
+  });
   counters_.shrinks = soft_limit_.shrinks();
   counters_.resets = soft_limit_.resets();
 }
@@ -281,15 +272,8 @@ void Trainer::Finish() {
     AddSafetyCriticTensors(safety_->critic, /*training_state=*/false, tensors, metadata);
     SaveSafetensors(run_dir_ / kFinalFolder / kSafetyCriticFile, tensors, metadata);
   }
-  nlohmann::json summary;
-  summary["steps"] = counters_.step;
-  AddCounters(counters_, summary);
-  summary["shrinks"] = counters_.shrinks;
-  summary["resets"] = counters_.resets;
-  if (UsesSoftLimit(config_.limits)) summary["final_soft_limit"] = soft_limit_.value();
-  summary["env_steps_per_s"] = counters_.wall_seconds > 0 ? counters_.step / counters_.wall_seconds : 0;
-  const std::string text = summary.dump(2) + "\n";
-  WriteFileAtomically(run_dir_ / kSummaryFile, text);
+  WriteFileAtomically(run_dir_ / kSummaryFile,
+                      RunSummary(counters_, soft_limit_, config_.limits).dump(2) + "\n");
 }
 
 }  // namespace aprl

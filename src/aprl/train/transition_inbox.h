@@ -23,11 +23,11 @@ struct Transition {
   bool fell = false;
   double forward_velocity = 0;  // m/s, the robot's (estimated) body-frame x velocity
   RewardTerms reward_terms{};
-  double soft_limit = 0;          // A the action was taken under
-  double lateness_ms = 0;         // how late the step's control deadline was met
-  int64_t missed_deadlines = 0;   // of the control thread so far
-  bool episode_end = false;       // the episode ended with this step (fall, truncation, stop or pause)
-  double episode_return = 0;      // of the ended episode
+  double soft_limit = 0;         // A the action was taken under
+  double lateness_ms = 0;        // how late the step's control deadline was met
+  int64_t missed_deadlines = 0;  // of the control thread so far
+  bool episode_end = false;      // the episode ended with this step (fall, truncation, stop or pause)
+  double episode_return = 0;     // of the ended episode
   int episode_length = 0;
 };
 

@@ -134,7 +134,6 @@ TEST(Go1LinkTest, CorruptedPacketsAreRejectedAndCounted) {
 
 TEST(Go1LinkTest, NoNewTargetMeansDamping) {
   Link link;
-  Go1Emulator& emulator = link.emulator;
   Go1Driver& driver = link.driver;
   Stand(driver, 0.5);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -143,6 +142,33 @@ TEST(Go1LinkTest, NoNewTargetMeansDamping) {
   driver.ClearStop();
   Stand(driver, 0.3);
   EXPECT_EQ(driver.mode(), DriverMode::kActive);
+}
+
+TEST(Go1LinkTest, RelaxDampsWithoutAnInterventionUntilCleared) {
+  Link link;
+  Go1Driver& driver = link.driver;
+  Stand(driver, 0.3);
+  driver.Relax();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(driver.mode(), DriverMode::kDamping);
+  EXPECT_FALSE(driver.stop_reason().has_value());
+  uint64_t interventions = 0;
+  for (uint64_t n : driver.counters().interventions.count) interventions += n;
+  EXPECT_EQ(interventions, driver.counters().interventions[Intervention::kTorqueCutoff] +
+                               driver.counters().interventions[Intervention::kJointLimit]);
+  driver.ClearStop();
+  Stand(driver, 0.2);
+  EXPECT_EQ(driver.mode(), DriverMode::kActive);
+}
+
+TEST(Go1LinkTest, TheVelocityEstimateOfAStandingRobotIsNearZero) {
+  Link link;
+  Go1Driver& driver = link.driver;
+  Stand(driver, 1.0);
+  driver.ResetVelocity();
+  double worst = 0;
+  Stand(driver, 1.0, [&] { worst = std::max(worst, driver.TakeVelocity().norm()); });
+  EXPECT_LT(worst, 0.1);
 }
 
 TEST(Go1LinkTest, HotJointSitsDownAndWaitsForTheOperator) {
@@ -155,6 +181,9 @@ TEST(Go1LinkTest, HotJointSitsDownAndWaitsForTheOperator) {
   Stand(driver, 3.0);
   EXPECT_EQ(driver.mode(), DriverMode::kSitting);
   EXPECT_EQ(driver.counters().interventions[Intervention::kTemperature], 1u);
+  EXPECT_EQ(driver.stop_reason(), Intervention::kTemperature);
+  driver.Relax();  // a safety stop stays what it is
+  EXPECT_EQ(driver.mode(), DriverMode::kSitting);
   const RobotState sitting = emulator.TrueState();
   EXPECT_NEAR(sitting.joint_position[1], SittingPose()[1], 0.15);  // FR thigh folded
 }

@@ -19,8 +19,8 @@ double FootForceNewtons(int leg, int16_t raw) {
 
 int16_t FootForceRaw(int leg, double newtons) {
   const double raw = std::round(go1::kFootForceNoContact[leg] + newtons * CountsPerNewton(leg));
-  return static_cast<int16_t>(std::clamp<double>(raw, std::numeric_limits<int16_t>::min(),
-                                                 std::numeric_limits<int16_t>::max()));
+  return static_cast<int16_t>(
+      std::clamp<double>(raw, std::numeric_limits<int16_t>::min(), std::numeric_limits<int16_t>::max()));
 }
 
 }  // namespace aprl

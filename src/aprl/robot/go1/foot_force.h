@@ -10,8 +10,8 @@
 namespace aprl {
 namespace go1 {
 
-inline constexpr std::array<double, 4> kFootForceNoContact = {36, 120, 90, 130};   // n, FR, FL, RR, RL
-inline constexpr std::array<double, 4> kFootForceContact = {120, 230, 340, 380};   // h
+inline constexpr std::array<double, 4> kFootForceNoContact = {36, 120, 90, 130};  // n, FR, FL, RR, RL
+inline constexpr std::array<double, 4> kFootForceContact = {120, 230, 340, 380};  // h
 inline constexpr double kFootForceContactNewtons = 50.0;  // what h maps to (the task's kFootForceScale)
 
 }  // namespace go1

@@ -236,7 +236,8 @@ std::optional<LowState> Go1Driver::LatestState(double* age_s) const {
 
 Eigen::Vector3d Go1Driver::TakeVelocity() {
   std::lock_guard lock(mutex_);
-  const Eigen::Vector3d v = velocity_count_ > 0 ? Eigen::Vector3d(velocity_sum_ / velocity_count_) : estimator_.velocity();
+  const Eigen::Vector3d v =
+      velocity_count_ > 0 ? Eigen::Vector3d(velocity_sum_ / velocity_count_) : estimator_.velocity();
   velocity_sum_.setZero();
   velocity_count_ = 0;
   return v;

@@ -54,7 +54,7 @@ struct DriverCounters {
   uint64_t late_cycles = 0;  // woke more than half a period late
   InterventionCounters interventions;
   double stop_state_age_ms =
-      0;  // age of the newest state when the latest stop began (the watchdog's reaction)
+      0;                    // age of the newest state when the latest stop began (the watchdog's reaction)
   double peak_power_w = 0;  // highest averaged mechanical power seen
   double jitter_p50_ms = 0, jitter_p99_ms = 0, jitter_max_ms = 0;  // wake-up lateness
 };

@@ -90,8 +90,7 @@ LowState Go1Emulator::ToLowState(const RobotState& r, double now) const {
     const bool hot = j == f.hot_joint && now >= f.hot_from;
     m.temperature = static_cast<int8_t>(hot ? f.hot_temperature : settings_.joint_temperature);
   }
-  for (int leg = 0; leg < kNumLegs; ++leg)
-    s.foot_force[leg] = FootForceRaw(leg, r.foot_force[leg]);
+  for (int leg = 0; leg < kNumLegs; ++leg) s.foot_force[leg] = FootForceRaw(leg, r.foot_force[leg]);
   s.tick = tick_;
   s.wireless = EncodeRemote(remote_);
   return s;
@@ -137,9 +136,12 @@ void Go1Emulator::Tick(double now) {
 
 void Go1Emulator::ResetIfFallen(double now) {
   const std::array<float, 3> rpy = RollPitchYaw(reading_.orientation);
-  const double limit = 60.0 * std::numbers::pi / 180;
+  const double limit = settings_.fallen_tilt * std::numbers::pi / 180;
   const bool lying = robot_.trunk_position().z() < settings_.fallen_height;
-  if (std::abs(rpy[0]) < limit && std::abs(rpy[1]) < limit && !lying) {
+  // the controller let go (no position gain on any leg motor: damping): the operator picks the robot up
+  bool limp = command_.has_value();
+  for (int j = 0; limp && j < kNumJoints; ++j) limp = command_->motors[j].kp == 0;
+  if (std::abs(rpy[0]) < limit && std::abs(rpy[1]) < limit && !lying && !limp) {
     fallen_since_ = -1;
     return;
   }

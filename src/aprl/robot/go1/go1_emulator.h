@@ -39,11 +39,13 @@ struct EmulatorSettings {
   double state_hz = 1000;
   double joint_temperature = 35;  // °C reported normally
   EmulatorFaults faults;
-  // stand the robot up by itself (as an operator would) after it has lain fallen for reset_after: tipped
-  // beyond 60°, or the trunk below fallen_height (it stands at about 0.3 m)
+  // stand the robot up by itself (as an operator would) after it has lain fallen or limp for reset_after:
+  // tipped beyond fallen_tilt (a robot that sat down after a fall counts too), the trunk below
+  // fallen_height (it stands at about 0.3 m), or commanded to damping (the controller let go of it)
   bool auto_reset = false;
   double reset_after = 1.0;     // s
   double fallen_height = 0.18;  // m
+  double fallen_tilt = 35.0;    // °, roll or pitch (the walking task ends episodes at 30°)
 };
 
 struct EmulatorCounters {

@@ -13,7 +13,7 @@
 namespace aprl {
 
 struct Go1RealSettings {
-  Go1DriverSettings driver;  // its estimator gives the body velocity
+  Go1DriverSettings driver;          // its estimator gives the body velocity
   double stand_seconds = 1.0;        // Reset blends from the measured pose to the requested one over this
   double first_state_timeout = 2.0;  // s Reset waits for the robot's first state
 };
