@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <mutex>
 #include <thread>
 
 #include "aprl/core/error.h"
@@ -56,10 +57,15 @@ struct Trained {
 };
 
 Trained Train(const Config& config, const std::filesystem::path& dir, const std::atomic<bool>& stop,
-              std::function<void(RealTimeTrainer&)> prepare = nullptr, bool resume = false) {
+              std::function<void(RealTimeTrainer&)> prepare = nullptr, bool resume = false,
+              std::vector<std::string>* log = nullptr) {
   Trained t;
-  t.trainer = std::make_unique<RealTimeTrainer>(
-      config, dir, [](const std::string&) {}, NoOperator, RealTimeOptions{.auto_reset = true}, false);
+  auto keep = [log, mutex = std::make_shared<std::mutex>()](const std::string& line) {
+    std::lock_guard lock(*mutex);  // both threads log
+    if (log) log->push_back(line);
+  };
+  t.trainer = std::make_unique<RealTimeTrainer>(config, dir, keep, NoOperator,
+                                                RealTimeOptions{.auto_reset = true}, false);
   t.trainer->Connect();
   if (resume) {
     t.trainer->ResumeFromCheckpoint();
@@ -163,6 +169,30 @@ TEST(RealTimeTrainerTest, AStoppedRunResumesItsLearningStateUnderPacketLoss) {
   EXPECT_EQ(second.trainer->timing().steps, 300 - stopped_at);  // this session's steps
   const nlohmann::json summary = ReadJson(dir / kSummaryFile);
   EXPECT_EQ(summary["steps"], 300);
+}
+
+TEST(RealTimeTrainerTest, TheRemotesPauseHoldsCollectionAndTrainingGoesOnWithoutTheOperator) {
+  Emulator e;
+  const Config config = RunFor(e.emulator, 300, {"agent.utd=2", "agent.batch_size=32"});
+  const std::filesystem::path dir = FreshDir("real_time_pause");
+  const std::atomic<bool> stop{false};
+  std::thread remote([&e] {
+    std::this_thread::sleep_for(std::chrono::seconds(6));
+    RemoteState up;
+    up.ry = 0.8f;  // right stick up: pause
+    e.emulator.SetRemote(up);
+    // longer than a stand-up after a fall (about 2 s), so the control loop sees it whatever it was doing
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+    e.emulator.SetRemote(RemoteState{});
+  });
+  std::vector<std::string> log;
+  const Trained t = Train(config, dir, stop, nullptr, false, &log);
+  remote.join();
+  ASSERT_TRUE(t.complete);  // NoOperator fails the test if the operator had been asked
+  EXPECT_EQ(t.trainer->step(), 300);
+  EXPECT_EQ(t.trainer->timing().missed_deadlines, 0);
+  EXPECT_THAT(log, ::testing::Contains(HasSubstr("paused by the remote at step")));
+  EXPECT_THAT(log, ::testing::Contains(HasSubstr("collecting again")));
 }
 
 TEST(RealTimeTrainerTest, RefusesTheFallCritic) {

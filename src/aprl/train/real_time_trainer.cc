@@ -214,19 +214,23 @@ void RealTimeTrainer::ControlLoop(const std::atomic<bool>& stop) {
   Go1Driver& driver = robot_.driver();
   std::optional<Eigen::VectorXf> observation = StartEpisode("ready to start", stop);
   while (observation && !Halted(stop) && control_step_.load() < config_.train.steps) {
-    std::string interruption;
-    if (driver.paused()) interruption = "paused by the remote";
-    if (driver.mode() == DriverMode::kDamping || driver.mode() == DriverMode::kSitting)
-      interruption = "the driver stopped (" + DriverModeName(driver.mode()) + ")";
-    if (!interruption.empty()) {
-      Transition end;
-      end.is_step = false;
-      end.episode_end = true;
-      end.episode_return = episode_return_;
-      end.episode_length = episode_length_;
-      inbox_.Push(std::move(end));
+    const bool paused = driver.paused();
+    const bool stopped = driver.mode() == DriverMode::kDamping || driver.mode() == DriverMode::kSitting;
+    if (paused || stopped) {
+      if (episode_length_ > 0) {  // the episode in progress ends here
+        Transition end;
+        end.is_step = false;
+        end.episode_end = true;
+        end.episode_return = episode_return_;
+        end.episode_length = episode_length_;
+        inbox_.Push(std::move(end));
+      }
+      if (paused) log_("paused by the remote at step " + std::to_string(control_step_.load()));
       while (driver.paused() && !Halted(stop)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      observation = StartEpisode(interruption, stop);
+      if (paused) log_("collecting again");
+      // after a pause the driver follows targets again from the held pose: a fresh episode, no operator
+      observation =
+          StartEpisode(stopped ? "the driver stopped (" + DriverModeName(driver.mode()) + ")" : "", stop);
       continue;
     }
     const double soft_limit = soft_limit_value_.load();
