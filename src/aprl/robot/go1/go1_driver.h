@@ -32,7 +32,7 @@ struct Go1DriverSettings {
   double control_dt = 0.05;               // the policy's period: a new target is blended in over it
   Go1SafetySettings safety;
   RemoteSettings remote;
-  // run on every valid state (1 kHz); its process noise is given per control_dt
+  // run on every valid state (1 kHz); Go1Real sets its process noise per control period
   VelocityEstimatorSettings estimator;
 };
 
