@@ -94,6 +94,9 @@ void AddRobotCommand(CLI::App& app) {
   CLI::App* command =
       app.add_subcommand("robot", "Train on the Go1 (or aprl emulate-go1) in real time over its UDP link");
   AddConfigOptions(command, &o->config);
+  command->get_option("--config")->description("TOML config file (default: configs/go1_real.toml)");
+  // the scene is the robot's own (or the emulator's --scenario)
+  command->remove_option(command->get_option("--scenario"));
   command->add_option("--host", o->host, "the robot's address (sets real.host)");
   command->add_option("--port", o->port, "the robot's UDP port (sets real.port)")
       ->check(CLI::Range(1, 65535));
@@ -106,14 +109,13 @@ void AddRobotCommand(CLI::App& app) {
   command->add_option("--resume", o->resume, "continue the run in this folder from its newest checkpoint");
   command->add_flag("--force", o->force, "replace a run already in the --out folder");
   command->add_flag("--auto-reset", o->real_time.auto_reset,
-                    "after a fall, wait for the robot to be upright again (the emulator's --auto-reset) "
+                    "after a fall, wait for the robot to stand again (the emulator's --auto-reset) "
                     "instead of asking the operator");
   command->callback([o] {
-    if (!o->resume.empty() && (!o->out.empty() || !o->config.path.empty() || !o->config.scenario.empty() ||
-                               !o->config.overrides.empty())) {
+    if (!o->resume.empty() && (!o->out.empty() || !o->config.path.empty() || !o->config.overrides.empty())) {
       throw InputError(
-          "--resume continues a run with its own config.toml: drop --out, --config, --scenario "
-          "and --set (--host, --port, --local-port and --steps may change)");
+          "--resume continues a run with its own config.toml: drop --out, --config and --set (--host, "
+          "--port, --local-port and --steps may change)");
     }
     TrainOnRobot(*o);
   });

@@ -75,8 +75,13 @@ void Go1Real::WaitUntilDeadline() {
   } else {
     std::this_thread::sleep_until(deadline_);
   }
-  const double lateness = std::chrono::duration<double>(Clock::now() - deadline_).count();
+  const auto woke = Clock::now();
+  const double lateness = std::chrono::duration<double>(woke - deadline_).count();
   jitter_ms_.push_back(1000 * lateness);
+  if (lateness > control_dt()) {  // woken a whole period late: that period is lost too
+    ++missed_;
+    deadline_ = woke;
+  }
 }
 
 RobotState Go1Real::Act(const JointVector& target) {

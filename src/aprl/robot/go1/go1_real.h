@@ -21,7 +21,7 @@ struct Go1RealSettings {
 struct ControlTiming {
   double jitter_p50_ms = 0, jitter_p99_ms = 0, jitter_max_ms = 0;  // |wake-up − deadline| of Act
   int64_t steps = 0;
-  int64_t missed_deadlines = 0;  // Act called after its deadline had passed
+  int64_t missed_deadlines = 0;  // Act called after its deadline had passed, or woken a period late
 };
 
 class Go1Real : public Robot {
