@@ -6,7 +6,8 @@ namespace aprl {
 
 Actor::Actor(int obs_dim, int action_dim, const AgentSettings& settings)
     : action_dim_(action_dim),
-      network_(MlpSpec{.inputs = obs_dim, .hidden = settings.actor_hidden, .outputs = 2 * action_dim}, "actor"),
+      network_(MlpSpec{.inputs = obs_dim, .hidden = settings.actor_hidden, .outputs = 2 * action_dim},
+               "actor"),
       adam_(network_.parameters(), AdamSettings{.learning_rate = static_cast<float>(settings.actor_lr)}) {}
 
 void Actor::Reinitialize(Rng& init_rng) {
@@ -17,6 +18,14 @@ void Actor::Reinitialize(Rng& init_rng) {
 void Actor::Sample(const ConstMatrixRef& obs, MlpWorkspace& ws, TanhGaussianSample& sample) const {
   network_.Forward(obs, ws, nullptr);
   EvaluateTanhGaussian(ws.output, sample);
+}
+
+Eigen::VectorXf Actor::SampleAction(const Eigen::VectorXf& obs, Rng& rng, MlpWorkspace& ws,
+                                    TanhGaussianSample& sample) const {
+  sample.noise.resize(action_dim_, 1);
+  rng.FillNormal(sample.noise.data(), action_dim_);
+  Sample(obs, ws, sample);
+  return sample.action.col(0);
 }
 
 Eigen::MatrixXf Actor::DeterministicAction(const ConstMatrixRef& obs, MlpWorkspace& ws) const {

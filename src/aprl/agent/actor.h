@@ -19,6 +19,10 @@ class Actor {
   void Reinitialize(Rng& init_rng);
   // Reparameterised samples for the columns of obs with the noise already in sample.noise.
   void Sample(const ConstMatrixRef& obs, MlpWorkspace& ws, TanhGaussianSample& sample) const;
+  // One exploratory action for the single observation `obs`, its noise drawn from `rng` (the acting
+  // path: the agent's and the real-time control thread's).
+  Eigen::VectorXf SampleAction(const Eigen::VectorXf& obs, Rng& rng, MlpWorkspace& ws,
+                               TanhGaussianSample& sample) const;
   // tanh(μ(obs)) for the columns of obs.
   Eigen::MatrixXf DeterministicAction(const ConstMatrixRef& obs, MlpWorkspace& ws) const;
   // Parameter gradients from d loss / d action and d loss / d log π of the last Sample(obs, ws, sample).

@@ -121,10 +121,7 @@ void DroqAgent::UpdateActorAndTemperature(const ConstMatrixRef& obs, const Actio
 }
 
 Eigen::VectorXf DroqAgent::SampleAction(const Eigen::VectorXf& observation) {
-  act_sample_.noise.resize(action_dim_, 1);
-  explore_rng_.FillNormal(act_sample_.noise.data(), action_dim_);
-  actor_.Sample(observation, act_workspace_, act_sample_);
-  return act_sample_.action.col(0);
+  return actor_.SampleAction(observation, explore_rng_, act_workspace_, act_sample_);
 }
 
 Eigen::VectorXf DroqAgent::DeterministicAction(const Eigen::VectorXf& observation) {

@@ -276,10 +276,7 @@ Eigen::VectorXf RealTimeTrainer::ChooseAction(const Eigen::VectorXf& observation
                                               int64_t step) {
   if (step < config_.train.start_training)
     return control_limits_.RandomAction(soft_limit, config_.train.exploration_eps, warmup_rng_);
-  act_sample_.noise.resize(kActionDim, 1);
-  explore_rng_.FillNormal(act_sample_.noise.data(), kActionDim);
-  control_actor_.Sample(observation, act_workspace_, act_sample_);
-  return act_sample_.action.col(0);
+  return control_actor_.SampleAction(observation, explore_rng_, act_workspace_, act_sample_);
 }
 
 std::optional<Eigen::VectorXf> RealTimeTrainer::StartEpisode(const std::string& why,
