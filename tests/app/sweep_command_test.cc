@@ -14,15 +14,14 @@
 #include "aprl/core/child_process.h"
 #include "aprl/train/run_folder.h"
 #include "aprl/train/run_progress.h"
-#include "testing/run_aprl.h"
 #include "testing/fresh_dir.h"
+#include "testing/run_aprl.h"
 
 namespace aprl {
 namespace {
 
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
-
 
 // Rows of `aprl sweep --status` whose state column is `state`.
 int RowsInState(const std::string& status, const std::string& state) {
@@ -111,6 +110,12 @@ TEST(SweepCommandTest, BadOptionsExitTwoAndWriteNothing) {
   EXPECT_EQ(RunAprl("sweep --methods aprl --seeds 2-1 --out " + dir.string()).exit_code, 2);
   EXPECT_EQ(RunAprl("sweep --methods aprl --seeds 0 --dry-run --out " + dir.string()).exit_code, 2);
   EXPECT_EQ(RunAprl("sweep --methods aprl --seeds 0 --set agent.utdd=1 --out " + dir.string()).exit_code, 2);
+  // a path to a preset names an existing file, but a method is a preset's name
+  const CommandRun path = RunAprl("sweep --methods ../configs/aprl --seeds 0 --out " + dir.string());
+  EXPECT_EQ(path.exit_code, 2);
+  EXPECT_THAT(path.err, HasSubstr("'../configs/aprl' is not a preset name"));
+  EXPECT_THAT(path.err, HasSubstr("choose from aprl, "));
+  EXPECT_THAT(path.err, HasSubstr(", restricted, "));
   EXPECT_FALSE(fs::exists(dir));
   const CommandRun missing = RunAprl("sweep --status " + dir.string());
   EXPECT_EQ(missing.exit_code, 2);

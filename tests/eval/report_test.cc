@@ -199,6 +199,23 @@ TEST(ReportCurveTest, EndsAtTheShortestRunsLastStep) {
   fs::remove_all(root);
 }
 
+TEST(ReportCurveTest, ADamagedRowInTheMiddleIsSkippedAndNamedButACrashedLastRowIsNot) {
+  const fs::path root = fs::path(::testing::TempDir()) / ("report_damaged_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  MakeRun(
+      root / "aprl_s0", "aprl", [](int k) { return 0.1 * k; }, 10, 100);
+  const fs::path csv = root / "aprl_s0" / kMetricsFile;
+  std::string text = Read(csv);
+  const size_t third_row = text.find("\n3000,");
+  text.erase(text.find(',', third_row + 7), text.find('\n', third_row + 1) - text.find(',', third_row + 7));
+  std::ofstream(csv, std::ios::binary) << text << "11000,1";  // and a last row cut short by a crash
+  const ReportData data = BuildReport(FindRuns({root}), ReportSettings{});
+  ASSERT_EQ(data.warnings.size(), 1u);
+  EXPECT_EQ(data.warnings[0], csv.string() + " line 4: 2 cells where the header has 5; the row was skipped");
+  EXPECT_EQ(data.curves[0].steps.size(), 9u);
+  fs::remove_all(root);
+}
+
 TEST(ReportFiguresTest, AblationsOnlyWithAnAblatedMethod) {
   const auto groups = FigureGroups({"aprl", "restricted", "custom"});
   ASSERT_EQ(groups.size(), 1u);

@@ -28,11 +28,13 @@ struct CommandRun {
   std::string err;
 };
 
-// `arguments` go through /bin/sh; stderr is kept in a file named after the running test.
-inline CommandRun RunAprl(const std::string& arguments) {
+// `arguments` go through /bin/sh; stderr is kept in a file named after the running test. `environment`
+// ("NAME=value ...") is set for the command only.
+inline CommandRun RunAprl(const std::string& arguments, const std::string& environment = "") {
   const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string err_path = ::testing::TempDir() + "/" + (test ? test->name() : "aprl") + "_stderr.txt";
-  const std::string command = std::string(APRL_BINARY) + " " + arguments + " 2>" + err_path;
+  const std::string command =
+      environment + " " + std::string(APRL_BINARY) + " " + arguments + " 2>" + err_path;
   CommandRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;

@@ -44,14 +44,19 @@ TEST(RunProgressTest, StartedRunReportsItsNewestRow) {
   EXPECT_LT(p.seconds_since_update, 60);
 }
 
-TEST(RunProgressTest, FinishedWhenSummaryHasAllSteps) {
+TEST(RunProgressTest, FinishedWhenTheEndingIsComplete) {
   const fs::path dir = FreshRun("progress_finished", 2000);
   WriteMetrics(dir, "1000,2,0.1,50\n2000,5,0.25,110\n");
+  WriteFinalFolder(dir, 2000,
+                   [](const fs::path& folder) { std::ofstream(folder / "actor.safetensors") << "w"; });
   AddToSummary(dir, "steps", 1500);  // an older, shorter length: not finished
   EXPECT_EQ(ReadRunProgress(dir).state, RunProgress::State::kStarted);
   AddToSummary(dir, "steps", 2000);
   AddToSummary(dir, "falls", 6);
   AddToSummary(dir, "wall_seconds", 120.5);
+  // killed during the end-of-training evaluation: still started, so that the sweep resumes it
+  EXPECT_EQ(ReadRunProgress(dir).state, RunProgress::State::kStarted);
+  AddToSummary(dir, "eval", nlohmann::json::object());
   const RunProgress p = ReadRunProgress(dir);
   EXPECT_EQ(p.state, RunProgress::State::kFinished);
   EXPECT_EQ(p.falls, 6);

@@ -14,7 +14,6 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-
 SweepGrid TwoByTwo() {
   SweepGrid grid;
   grid.methods = {"aprl", "restricted"};
@@ -41,6 +40,9 @@ TEST(ParseMethodsTest, RejectsEmptyAndRepeated) {
   EXPECT_THAT(ParseMethods("aprl,no_reg"), ElementsAre("aprl", "no_reg"));
   EXPECT_THROW(ParseMethods("aprl,,no_reg"), InputError);
   EXPECT_THROW(ParseMethods("aprl,aprl"), InputError);
+  EXPECT_THROW(ParseMethods("configs/aprl"), InputError);
+  EXPECT_THROW(ParseMethods(".."), InputError);
+  EXPECT_THAT(ParseMethods("aprl_crossq,no-reg2"), ElementsAre("aprl_crossq", "no-reg2"));
 }
 
 TEST(SweepTest, CreateExpandsTheGridIntoSweepJson) {

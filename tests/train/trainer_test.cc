@@ -1,14 +1,15 @@
 #include "aprl/train/trainer.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
+#include "aprl/core/checksum.h"
 #include "aprl/core/error.h"
 #include "aprl/train/run_folder.h"
 #include "testing/fresh_dir.h"
@@ -33,7 +34,6 @@ Config SmallRun(int steps, Config c = LoadConfig({}, {})) {
   c.limits.growth_steps = 200;
   return c;
 }
-
 
 std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -75,6 +75,30 @@ TEST(TrainerTest, ShortRunWritesMetricsCheckpointsAndFinalNetworks) {
   }
   EXPECT_THAT(ReadFile(dir / kSummaryFile), HasSubstr("\"steps\": 200"));
   EXPECT_EQ(CheckpointStore(dir).List().size(), 2u);  // steps 100 and 200, the newest two
+  EXPECT_EQ(IncompleteEnding(dir, config), std::nullopt);
+}
+
+TEST(RunFolderTest, AnEndingIsCompleteOnlyWithAllStepsTheEvaluationAndAnIntactFinalFolder) {
+  const auto dir = FreshDir("ending");
+  Config config = SmallRun(100);
+  CreateRunFolder(dir, config, false);
+  EXPECT_THAT(IncompleteEnding(dir, config).value_or(""), HasSubstr("summary.json is missing"));
+  WriteFinalFolder(dir, 100, [](const std::filesystem::path& folder) {
+    std::ofstream(folder / "actor.safetensors") << "weights";
+  });
+  AddToSummary(dir, "steps", 100);
+  EXPECT_EQ(IncompleteEnding(dir, config), std::nullopt);
+  config.train.steps = 200;  // extended by `resume --steps 200`
+  EXPECT_THAT(IncompleteEnding(dir, config).value_or(""), HasSubstr("reports 100 of 200 steps"));
+  config.train.steps = 100;
+  config.train.eval_seconds = 20;
+  EXPECT_THAT(IncompleteEnding(dir, config).value_or(""), HasSubstr("no end-of-training evaluation"));
+  AddToSummary(dir, "eval", nlohmann::json::object());
+  EXPECT_EQ(IncompleteEnding(dir, config), std::nullopt);
+  std::ofstream(dir / kFinalFolder / "actor.safetensors") << "other weights";
+  EXPECT_THAT(IncompleteEnding(dir, config).value_or(""), HasSubstr("actor.safetensors size mismatch"));
+  std::filesystem::remove_all(dir / kFinalFolder);
+  EXPECT_THAT(IncompleteEnding(dir, config).value_or(""), HasSubstr("final: folder missing"));
 }
 
 // One column of metrics.csv, by name, as text.
@@ -97,8 +121,7 @@ TEST(TrainerTest, EveryMethodPresetTrains) {
       {"reward_reg", false}, {"safety_critic", false}};
   for (const auto& [name, uses_limit] : presets) {
     const auto dir = FreshDir("preset_" + name);
-    const Config config =
-        SmallRun(150, LoadConfig(DefaultConfigPath().parent_path() / (name + ".toml"), {}));
+    const Config config = SmallRun(150, LoadConfig(DefaultConfigPath().parent_path() / (name + ".toml"), {}));
     CreateRunFolder(dir, config, false);
     Trainer trainer(config, dir, Log, false);
     std::atomic<bool> stop{false};
@@ -156,10 +179,88 @@ TEST(TrainerTest, CorruptNewestCheckpointFallsBackToThePreviousOne) {
     f.put('\x7f');
   }
   std::vector<std::string> notices;
-  Trainer resumed(config, dir, [&](const std::string& s) { notices.push_back(s); }, false);
+  Trainer resumed(
+      config, dir, [&](const std::string& s) { notices.push_back(s); }, false);
   EXPECT_EQ(resumed.ResumeFromCheckpoint(), 100);
   ASSERT_FALSE(notices.empty());
   EXPECT_THAT(notices.front(), HasSubstr("replay.bin"));
+}
+
+// Edits a checkpoint's state.json and updates its manifest, as if a writer of another kind had made it:
+// only the trainer's own checks can refuse it then.
+void EditState(const std::filesystem::path& checkpoint, const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json state = nlohmann::json::parse(ReadFile(checkpoint / "state.json"));
+  edit(state);
+  const std::string text = state.dump();
+  std::ofstream(checkpoint / "state.json", std::ios::binary) << text;
+  nlohmann::json manifest = nlohmann::json::parse(ReadFile(checkpoint / "manifest.json"));
+  manifest["files"]["state.json"] = {{"bytes", text.size()},
+                                     {"crc32c", crc32c::Value(text.data(), text.size())}};
+  std::ofstream(checkpoint / "manifest.json", std::ios::binary) << manifest.dump(2);
+}
+
+struct StateDamage {
+  std::string name;
+  std::function<void(nlohmann::json&)> edit;
+  std::string reason;
+};
+
+class StateDamageTest : public testing::TestWithParam<StateDamage> {};
+
+TEST_P(StateDamageTest, FallsBackToThePreviousCheckpointNamingTheFile) {
+  const auto dir = FreshDir("state_" + GetParam().name);
+  const Config config = SmallRun(300);
+  CreateRunFolder(dir, config, false);
+  std::atomic<bool> stop{false};
+  {
+    Trainer trainer(config, dir, Log, false);
+    ASSERT_FALSE(trainer.Run(stop, 200));
+  }
+  const auto newest = CheckpointStore(dir).List().back();
+  EditState(newest, GetParam().edit);
+  CheckpointStore::Verify(newest);  // the files match their manifest: the state itself is refused
+  std::vector<std::string> notices;
+  Trainer resumed(
+      config, dir, [&](const std::string& s) { notices.push_back(s); }, false);
+  EXPECT_EQ(resumed.ResumeFromCheckpoint(), 100);
+  ASSERT_FALSE(notices.empty());
+  EXPECT_THAT(notices.front(), HasSubstr((newest / "state.json").string()));
+  EXPECT_THAT(notices.front(), HasSubstr(GetParam().reason));
+  EXPECT_TRUE(std::filesystem::exists(dir / "checkpoints" / "refused" / newest.filename() / "state.json"));
+  ASSERT_TRUE(resumed.Run(stop));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Damages, StateDamageTest,
+    testing::Values(StateDamage{"OtherFormat", [](nlohmann::json& s) { s["format"] = 7; },
+                                "state format 7, this version of aprl reads format 1"},
+                    StateDamage{"ObservationSize", [](nlohmann::json& s) { s["observation"].push_back(0.5); },
+                                "the observation has 60 values, this task has 59"},
+                    StateDamage{"StepOfAnotherCheckpoint", [](nlohmann::json& s) { s["step"] = 100; },
+                                "says step 100 but its checkpoint is step_0000000200"}),
+    [](const testing::TestParamInfo<StateDamage>& info) { return info.param.name; });
+
+TEST(TrainerTest, ProgressLineShowsADashBeforeTheFirstEpisodeAndARecentRate) {
+  ProgressFields fields{.step = 10, .total = 1000, .episode_return = std::nan(""), .forward_velocity = 0.25};
+  EXPECT_EQ(ProgressText(fields),
+            "step 10/1000 | 0.0 steps/s | ETA - | return - | v 0.25 m/s | A - | falls 0");
+  fields.steps_per_second = 20;
+  fields.episode_return = 412.54;
+  fields.soft_limit = 0.3625;
+  fields.falls = 4;
+  EXPECT_EQ(ProgressText(fields),
+            "step 10/1000 | 20.0 steps/s | ETA 0m50s | return 412.5 | v 0.25 m/s | A 0.362 | falls 4");
+
+  // A warm-up at 400 steps/s for 10 s, then 20 steps/s: after a window of 60 s only the new rate counts.
+  StepRate rate(60);
+  double now = 0;
+  int64_t step = 0;
+  for (; now < 10; now += 1) rate.Add(now, step += 400);
+  double latest = 0;
+  for (; now < 100; now += 1) latest = rate.Add(now, step += 20);
+  EXPECT_NEAR(latest, 20.0, 1e-9);
+  rate.Clear();
+  EXPECT_EQ(rate.Add(now, step), 0.0);
 }
 
 TEST(TrainerTest, NonFiniteWeightsStopTrainingAndKeepTheLastCheckpoint) {

@@ -15,6 +15,12 @@ struct ConfigOptions {
   std::string scenario;                // empty: the preset's own scene; else configs/scenarios/<name>.toml
 };
 
+// Option checks whose messages give the real bounds (CLI11's own PositiveNumber prints the largest double,
+// 309 digits): an integer in [min, 2147483647], and a real number that is >= 0 or > 0.
+CLI::Validator IntAtLeast(int min);
+CLI::Validator NotNegative();
+CLI::Validator Positive();
+
 // Adds --config FILE, --scenario NAME and the repeatable --set section.key=value to `command`.
 void AddConfigOptions(CLI::App* command, ConfigOptions* options);
 

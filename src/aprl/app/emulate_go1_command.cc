@@ -50,7 +50,7 @@ void AddEmulateGo1Command(CLI::App& app) {
   command->add_option("--port", o->emulator.port, "UDP port to listen on (default 8007; 0: any free one)");
   command->add_flag("--short-state", o->short_state, "send the 807-byte state instead of 820");
   command->add_option("--seconds", o->seconds, "stop after this long (default: at Ctrl-C)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NotNegative());
   command->add_option("--loss", f.packet_loss, "share of state packets lost, 0..1")
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--latency-ms", o->latency_ms, "extra latency of every state packet, ms")
@@ -58,12 +58,11 @@ void AddEmulateGo1Command(CLI::App& app) {
   command->add_option("--corrupt", f.corrupt, "share of state packets with a bad CRC, 0..1")
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--silent-at", f.silent_from, "go silent this many seconds after start");
-  command->add_option("--silent-for", f.silent_seconds, "for this long, s (default 0)")
-      ->check(CLI::NonNegativeNumber);
+  command->add_option("--silent-for", f.silent_seconds, "for this long, s (default 0)")->check(NotNegative());
   command->add_option("--hot-joint", f.hot_joint, "joint 0-11 that reports a high temperature")
       ->check(CLI::Range(0, 11));
   command->add_option("--hot-at", f.hot_from, "from this many seconds after start (default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NotNegative());
   command->add_option("--hot-temperature", f.hot_temperature, "°C it reports (default 70)");
   command->add_flag("--auto-reset", o->emulator.auto_reset,
                     "stand the robot up (as an operator would) 1 s after it has fallen");

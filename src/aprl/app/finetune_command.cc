@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "aprl/app/commands.h"
+#include "aprl/app/config_options.h"
 #include "aprl/app/stop_signal.h"
 #include "aprl/core/error.h"
 #include "aprl/eval/policy_eval.h"
@@ -58,7 +59,7 @@ void AddFinetuneCommand(CLI::App& app) {
   command->add_option("--run", o->run, "run folder to start from (read only)")->required();
   command->add_option("--scenario", o->scenario, "flat, ramp, mattress, grass, frozen_joint")->required();
   command->add_option("--steps", o->steps, "environment steps of fine-tuning (default 3000)")
-      ->check(CLI::PositiveNumber);
+      ->check(IntAtLeast(1));
   command->add_option("--out", o->out, "new run folder (default <run>_ft_<scenario>)");
   command->add_option("--set", o->overrides, "override one key of the run's config, e.g. --set agent.utd=10")
       ->take_all();
@@ -81,12 +82,13 @@ void AddFinetuneCommand(CLI::App& app) {
     WriteEvalResult(out, o->scenario + "_before", ToJson(before));
     std::cout << "before fine-tuning (step " << start << ")\n" << Table(before) << std::flush;
     Log("fine-tuning " + std::to_string(o->steps) + " steps in " + o->scenario + " into " + out.string());
+    trainer.set_evaluation([&](DroqAgent& agent) {
+      const PolicyEval after = EvaluatePolicy(config, agent, o->scenario);
+      WriteEvalResult(out, o->scenario, ToJson(after));
+      std::cout << "after fine-tuning (step " << trainer.step() << ")\n" << Table(after);
+      return nlohmann::json{{"eval_before", ToJson(before)}, {"eval", ToJson(after)}};
+    });
     if (!trainer.Run(InstallStopSignals())) std::exit(130);
-    const PolicyEval after = EvaluatePolicy(config, trainer.agent(), o->scenario);
-    WriteEvalResult(out, o->scenario, ToJson(after));
-    AddToSummary(out, "eval_before", ToJson(before));
-    AddToSummary(out, "eval", ToJson(after));
-    std::cout << "after fine-tuning (step " << trainer.step() << ")\n" << Table(after);
   });
 }
 

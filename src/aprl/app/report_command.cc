@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "aprl/app/commands.h"
+#include "aprl/app/config_options.h"
 #include "aprl/core/error.h"
 #include "aprl/eval/report_data.h"
 #include "aprl/eval/report_writer.h"
@@ -32,13 +33,14 @@ void AddReportCommand(CLI::App& app) {
   command
       ->add_option("--velocity-target", o->velocity_target,
                    "m/s of the 'steps to reach' column (default 0.3)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->callback([o] {
     ReportSettings settings;
     settings.velocity_target = o->velocity_target;
     if (!o->methods.empty()) settings.methods = ParseMethods(o->methods);
     std::vector<std::filesystem::path> roots(o->runs.begin(), o->runs.end());
     const ReportData data = BuildReport(FindRuns(roots), settings);
+    for (const std::string& warning : data.warnings) std::cerr << "warning: " << warning << "\n";
     const std::filesystem::path out =
         o->out.empty() ? roots.front() / "report" : std::filesystem::path(o->out);
     WriteReport(data, settings, out, PlotSettings{});

@@ -25,6 +25,7 @@ struct RobotOptions {
   int steps = 0;
   int seed = -1;
   std::string out;
+  bool out_given = false;  // --out '' is refused, not taken as the default folder
   std::string resume;
   bool force = false;
   RealTimeOptions real_time;
@@ -59,23 +60,37 @@ void TrainOnRobot(const RobotOptions& o) {
   Config config;
   if (resume) {
     run_dir = o.resume;
+    const int stored_steps = LoadRunConfig(run_dir).train.steps;
+    if (o.steps > 0 && o.steps < stored_steps) {
+      throw InputError("--steps " + std::to_string(o.steps) + " is below the run's train.steps (" +
+                       std::to_string(stored_steps) +
+                       "); --steps extends a run, it cannot shorten one. Nothing was changed");
+    }
     config = LoadRunConfig(run_dir, Overrides(o));
   } else {
     ConfigOptions options = o.config;
     if (options.path.empty()) options.path = ResolveDataPath("configs/go1_real.toml").string();
     for (const std::string& item : Overrides(o)) options.overrides.push_back(item);
     config = LoadConfig(options);
+    if (o.out_given && o.out.empty()) throw InputError("--out '': give a folder name, e.g. runs/NAME");
     run_dir = o.out.empty() ? DefaultRunFolder(options.path, config.run.seed) : std::filesystem::path(o.out);
   }
+  // A run on the robot ends without the simulated evaluation of `aprl train`.
+  config.train.eval_seconds = 0;
   auto prompt = [&stop](const std::string& request) { return WaitForEnter(request, stop); };
   RealTimeTrainer trainer(config, run_dir, Log, prompt, o.real_time, isatty(STDERR_FILENO) != 0);
   // The robot must answer before a new run folder is made, so a wrong address leaves nothing behind.
   trainer.Connect();
   if (resume) {
-    WriteRunConfig(run_dir, config);
     const int64_t step = trainer.ResumeFromCheckpoint();
+    // --host, --port, --local-port and --steps may change; written once the checkpoint has loaded
+    WriteRunConfig(run_dir, config);
     if (step >= config.train.steps) {
-      std::cout << "run already complete at step " << step << "; pass --steps N to extend it\n";
+      if (const std::optional<std::string> incomplete = IncompleteEnding(run_dir, config)) {
+        Log("finishing the run's ending: " + *incomplete);
+        trainer.Finish();
+      }
+      std::cout << "run complete at step " << step << "; pass --steps N to extend it\n";
       return;
     }
   } else {
@@ -102,10 +117,10 @@ void AddRobotCommand(CLI::App& app) {
       ->check(CLI::Range(1, 65535));
   command->add_option("--local-port", o->local_port, "our UDP port, 0: any free one (sets real.local_port)")
       ->check(CLI::Range(0, 65535));
-  command->add_option("--steps", o->steps, "environment steps (sets train.steps)")
-      ->check(CLI::PositiveNumber);
-  command->add_option("--seed", o->seed, "run seed (sets run.seed)")->check(CLI::NonNegativeNumber);
-  command->add_option("--out", o->out, "run folder (default runs/go1_real_s<seed>)");
+  command->add_option("--steps", o->steps, "environment steps (sets train.steps)")->check(IntAtLeast(1));
+  command->add_option("--seed", o->seed, "run seed (sets run.seed)")->check(IntAtLeast(0));
+  command->add_option("--out", o->out, "run folder (default runs/go1_real_s<seed>)")
+      ->each([o](const std::string&) { o->out_given = true; });
   command->add_option("--resume", o->resume, "continue the run in this folder from its newest checkpoint");
   command->add_flag("--force", o->force, "replace a run already in the --out folder");
   command->add_flag("--auto-reset", o->real_time.auto_reset,

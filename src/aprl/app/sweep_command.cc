@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "aprl/app/commands.h"
+#include "aprl/app/config_options.h"
 #include "aprl/app/stop_signal.h"
 #include "aprl/core/child_process.h"
 #include "aprl/core/error.h"
@@ -138,12 +139,12 @@ void AddSweepCommand(CLI::App& app) {
   command->add_option("--methods", o->methods, "comma-separated presets, e.g. aprl,restricted,no_reg");
   command->add_option("--seeds", o->seeds, "seeds, e.g. 0-4 or 0,2,7");
   command->add_option("--steps", o->steps, "environment steps of every run (default: the preset's)")
-      ->check(CLI::PositiveNumber);
+      ->check(IntAtLeast(1));
   command->add_option("--set", o->overrides,
                       "override one key in every run, e.g. --set agent.utd=10 (repeatable)");
   command->add_option("--out", o->out, "sweep folder, e.g. sweeps/NAME (alone: continue the sweep there)");
   command->add_option("--jobs", o->jobs, "runs at the same time (default: cores / threads per job)")
-      ->check(CLI::PositiveNumber);
+      ->check(IntAtLeast(1));
   command->add_option("--threads-per-job", o->threads_per_job, "learner threads of each run (default 1)")
       ->check(CLI::Range(1, 256));
   command->add_flag("--slurm", o->slurm, "write sweep.sbatch (a job array) and submit it with sbatch");
@@ -155,7 +156,7 @@ void AddSweepCommand(CLI::App& app) {
                       "with --slurm: partition (default: the cluster's)");
   command->add_option("--status", o->status, "show the progress of the sweep in this folder");
   command->add_option("--task", o->task, "run one run of --out's sweep (what each Slurm array task does)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(IntAtLeast(0))
       ->group("");
   command->callback([o] {
     if (o->dry_run && !o->slurm) throw InputError("--dry-run goes with --slurm");

@@ -7,6 +7,7 @@
 #include "aprl/app/commands.h"
 #include "aprl/app/config_options.h"
 #include "aprl/app/stop_signal.h"
+#include "aprl/core/error.h"
 #include "aprl/eval/policy_eval.h"
 #include "aprl/eval/policy_video.h"
 #include "aprl/train/run_folder.h"
@@ -32,19 +33,28 @@ void InstallVideoClips(const Config& config, const std::filesystem::path& run_di
   });
 }
 
-// Trains `run_dir` to its configured length; exits 130 when stopped by a signal (after the checkpoint).
+// Trains `run_dir` to its configured length, or only finishes its ending when a resume found the steps
+// done; exits 130 when stopped by a signal (after the checkpoint).
 void TrainToEnd(const Config& config, const std::filesystem::path& run_dir, Trainer& trainer) {
   InstallVideoClips(config, run_dir, trainer);
-  if (!trainer.Run(InstallStopSignals())) std::exit(130);
   if (config.train.eval_seconds > 0) {
     // the protocol in the run's own scene, with the velocity window of train.eval_seconds
-    Config eval_config = config;
-    eval_config.eval.set_window(config.train.eval_seconds);
-    const PolicyEval eval = EvaluatePolicy(eval_config, trainer.agent(), "training scene");
-    AddToSummary(run_dir, "eval", ToJson(eval));
-    Log("evaluation: " + Summary(eval));
+    trainer.set_evaluation([config](DroqAgent& agent) {
+      Config eval_config = config;
+      eval_config.eval.set_window(config.train.eval_seconds);
+      const PolicyEval eval = EvaluatePolicy(eval_config, agent, "training scene");
+      Log("evaluation: " + Summary(eval));
+      return nlohmann::json{{"eval", ToJson(eval)}};
+    });
   }
+  if (!trainer.Run(InstallStopSignals())) std::exit(130);
   std::cout << "run complete: " << run_dir.string() << " (metrics.csv, summary.json, final/)\n";
+}
+
+// A run folder named on the command line; the empty name would silently mean the working folder.
+std::filesystem::path RunFolderOption(const std::string& text, const std::string& option) {
+  if (text.empty()) throw InputError(option + " '': give a folder name, e.g. runs/NAME");
+  return text;
 }
 
 struct TrainOptions {
@@ -52,6 +62,7 @@ struct TrainOptions {
   int steps = 0;
   int seed = -1;
   std::string out;
+  bool out_given = false;  // --out '' is refused, not taken as the default folder
   int video_every = 0;
   bool force = false;
 };
@@ -67,13 +78,13 @@ void AddTrainCommand(CLI::App& app) {
   auto o = std::make_shared<TrainOptions>();
   CLI::App* command = app.add_subcommand("train", "Train a policy from scratch into a run folder");
   AddConfigOptions(command, &o->config);
-  command->add_option("--steps", o->steps, "environment steps (overrides train.steps)")
-      ->check(CLI::PositiveNumber);
-  command->add_option("--seed", o->seed, "run seed (overrides run.seed)")->check(CLI::NonNegativeNumber);
-  command->add_option("--out", o->out, "run folder (default runs/<preset>_s<seed>)");
+  command->add_option("--steps", o->steps, "environment steps (overrides train.steps)")->check(IntAtLeast(1));
+  command->add_option("--seed", o->seed, "run seed (overrides run.seed)")->check(IntAtLeast(0));
+  command->add_option("--out", o->out, "run folder (default runs/<preset>_s<seed>)")
+      ->each([o](const std::string&) { o->out_given = true; });
   command->add_flag("--force", o->force, "replace a run already in the folder");
   command->add_option("--video-every", o->video_every, "save a clip every N steps (sets train.video_every)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(IntAtLeast(0));
   command->callback([o] {
     ConfigOptions options = o->config;
     if (o->video_every > 0)
@@ -82,8 +93,8 @@ void AddTrainCommand(CLI::App& app) {
     if (o->seed >= 0) options.overrides.push_back("run.seed=" + std::to_string(o->seed));
     const Config config = LoadConfig(options);
     const std::filesystem::path run_dir =
-        o->out.empty() ? DefaultRunFolder(options.path, config.run.seed, options.scenario)
-                       : std::filesystem::path(o->out);
+        o->out_given ? RunFolderOption(o->out, "--out")
+                     : DefaultRunFolder(options.path, config.run.seed, options.scenario);
     // Everything that can fail on bad input happens before the folder is touched.
     Trainer trainer(config, run_dir, Log, isatty(STDERR_FILENO) != 0);
     CreateRunFolder(run_dir, config, o->force);
@@ -97,20 +108,29 @@ void AddResumeCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("resume", "Continue a stopped run from its newest valid checkpoint");
   command->add_option("--run", o->run, "run folder")->required();
   command->add_option("--steps", o->steps, "new total length (to extend a finished run)")
-      ->check(CLI::PositiveNumber);
+      ->check(IntAtLeast(1));
   command->callback([o] {
+    const std::filesystem::path run = RunFolderOption(o->run, "--run");
+    const Config stored = LoadRunConfig(run);
+    if (o->steps > 0 && o->steps < stored.train.steps) {
+      throw InputError("--steps " + std::to_string(o->steps) + " is below the run's train.steps (" +
+                       std::to_string(stored.train.steps) +
+                       "); --steps extends a run, it cannot shorten one. Nothing was changed");
+    }
     std::vector<std::string> overrides;
     if (o->steps > 0) overrides.push_back("train.steps=" + std::to_string(o->steps));
-    const Config config = LoadRunConfig(o->run, overrides);
-    Trainer trainer(config, o->run, Log, isatty(STDERR_FILENO) != 0);
-    if (o->steps > 0) WriteRunConfig(o->run, config);
+    const Config config = LoadRunConfig(run, overrides);
+    Trainer trainer(config, run, Log, isatty(STDERR_FILENO) != 0);
     const int64_t step = trainer.ResumeFromCheckpoint();
-    if (step == 0) Log("no checkpoint in " + o->run + ": starting the run from its beginning");
-    if (step >= config.train.steps) {
+    if (step == 0) Log("no checkpoint in " + run.string() + ": starting the run from its beginning");
+    const std::optional<std::string> incomplete = IncompleteEnding(run, config);
+    if (step >= config.train.steps && !incomplete) {
       std::cout << "run already complete at step " << step << "; pass --steps N to extend it\n";
       return;
     }
-    TrainToEnd(config, o->run, trainer);
+    if (step >= config.train.steps) Log("finishing the run's ending: " + *incomplete);
+    if (o->steps > stored.train.steps) WriteRunConfig(run, config);
+    TrainToEnd(config, run, trainer);
   });
 }
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <system_error>
 
+#include "aprl/core/fault_injection.h"
+
 namespace aprl {
 namespace {
 
@@ -57,6 +59,16 @@ void AtomicFileWriter::Fail(const char* what, int error_number) {
 
 void AtomicFileWriter::Write(const void* data, size_t n) {
   if (fd_ < 0) throw std::logic_error("AtomicFileWriter::Write after Commit or failure: " + path_.string());
+  // The tests' crash or full disk comes half-way through the file (core/fault_injection.h).
+  if (const Fault fault = FaultAt("write:" + path_.filename().string()); fault != Fault::kNone) {
+    WriteAll(data, n / 2);
+    if (fault == Fault::kKill) CrashNow();
+    Fail("write", ENOSPC);
+  }
+  WriteAll(data, n);
+}
+
+void AtomicFileWriter::WriteAll(const void* data, size_t n) {
   const char* p = static_cast<const char*>(data);
   while (n > 0) {
     const ssize_t written = ::write(fd_, p, n);

@@ -32,6 +32,7 @@ class AtomicFileWriter {
   const std::filesystem::path& temporary_path() const { return temporary_path_; }
 
  private:
+  void WriteAll(const void* data, size_t n);
   // Closes and unlinks the temporary, then throws for `what` with the saved errno text.
   [[noreturn]] void Fail(const char* what, int error_number);
   void Discard() noexcept;

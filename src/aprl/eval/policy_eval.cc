@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "aprl/core/fault_injection.h"
 #include "aprl/eval/eval_environment.h"
 
 namespace aprl {
@@ -82,6 +83,7 @@ PolicyEval EvaluatePolicy(const Config& config, DroqAgent& agent, const std::str
   eval.scenario = scenario;
   eval.settings = config.eval;
   for (int k = 0; k < config.eval.episodes; ++k) {
+    FaultPoint("eval:" + std::to_string(k));  // the crash tests' death during an evaluation
     eval.episodes.push_back(RunEpisode(config, agent, static_cast<uint64_t>(config.eval.seed) + k));
   }
   return eval;

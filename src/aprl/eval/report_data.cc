@@ -319,6 +319,8 @@ ReportData BuildReport(const std::vector<ReportRun>& found, const ReportSettings
   for (const auto& run : runs) {
     if (run.finetune) continue;
     training.push_back({run, MetricsTable::Read(run.dir / kMetricsFile)});
+    const std::vector<std::string>& skipped = training.back().metrics.skipped();
+    data.warnings.insert(data.warnings.end(), skipped.begin(), skipped.end());
     data.runs.push_back(ReadRunStats(training.back(), settings));
     if (std::find(methods.begin(), methods.end(), run.method) == methods.end()) {
       methods.push_back(run.method);

@@ -74,6 +74,7 @@ struct ReportData {
   // config key → value per method, for the keys whose values differ between methods
   std::map<std::string, std::map<std::string, std::string>> config_differences;
   std::map<std::string, std::filesystem::path> method_config;  // a config.toml of each method
+  std::vector<std::string> warnings;  // what was skipped on the way (damaged metrics rows), file and line
 };
 
 inline const std::vector<std::string> kCurveMetrics = {"falls", "forward_velocity", "episode_return"};

@@ -1,22 +1,17 @@
 #include "aprl/train/checkpoint_store.h"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cstdio>
-#include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
 #include "aprl/core/atomic_file.h"
-#include "aprl/core/checksum.h"
 #include "aprl/core/error.h"
+#include "aprl/core/folder_manifest.h"
 
 namespace aprl {
 namespace {
@@ -24,15 +19,11 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr char kFormat[] = "aprl-checkpoint-1";
-constexpr char kManifest[] = "manifest.json";
 constexpr char kStepPrefix[] = "step_";
 // Everything Save leaves behind when interrupted starts with this, so List never mistakes it for a
 // checkpoint.
 constexpr char kTemporaryPrefix[] = ".tmp_";
 constexpr char kAsidePrefix[] = ".tmp_old_";
-
-// std::strerror is not thread-safe; the category message is.
-std::string ErrorText(int error_number) { return std::generic_category().message(error_number); }
 
 [[noreturn]] void ThrowIo(const fs::path& file, const std::string& what, const std::string& reason) {
   throw std::runtime_error("cannot save checkpoint: " + file.string() + ": " + what + " failed: " + reason);
@@ -63,115 +54,17 @@ std::string FolderName(const fs::path& folder) {
   return normal.has_filename() ? normal.filename().string() : normal.parent_path().filename().string();
 }
 
-// Returns 0 or the errno of the failing call.
-int SyncPath(const fs::path& path, bool directory) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (directory ? O_DIRECTORY : 0));
-  if (fd < 0) return errno;
-  int result = 0;
-  if (::fsync(fd) != 0) result = errno;
-  ::close(fd);
-  return result;
-}
-
-void SyncDirectoryOrThrow(const fs::path& directory) {
-  if (const int error_number = SyncPath(directory, true); error_number != 0) {
-    ThrowIo(directory, "fsync of the folder", ErrorText(error_number));
-  }
-}
-
-struct Digest {
-  uint64_t bytes = 0;
-  uint32_t crc32c = 0;
-};
-
-// Reads `path` once for its size and checksum; with `sync`, also fsyncs it, because the write callback may
-// have left its data in the page cache. Returns 0 or an errno, with the failing call in *what.
-int DigestFile(const fs::path& path, bool sync, Digest* digest, const char** what) {
-  *digest = Digest{};
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) {
-    *what = "open";
-    return errno;
-  }
-  std::vector<char> buffer(1 << 20);
-  int result = 0;
-  while (true) {
-    const ssize_t n = ::read(fd, buffer.data(), buffer.size());
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      *what = "read";
-      result = errno;
-      break;
-    }
-    if (n == 0) break;
-    digest->crc32c = crc32c::Update(digest->crc32c, buffer.data(), static_cast<size_t>(n));
-    digest->bytes += static_cast<uint64_t>(n);
-  }
-  if (result == 0 && sync && ::fsync(fd) != 0) {
-    *what = "fsync";
-    result = errno;
-  }
-  ::close(fd);
-  return result;
-}
-
 // Why `checkpoint` does not check out ("<file> <reason>"), or nullopt when it does.
 std::optional<std::string> Problem(const fs::path& checkpoint) {
-  std::error_code ec;
-  if (!fs::is_directory(checkpoint, ec)) return std::string("folder missing");
-  std::ifstream in(checkpoint / kManifest, std::ios::binary);
-  if (!in) return std::string(kManifest) + " missing";
-  std::stringstream text;
-  text << in.rdbuf();
   nlohmann::json manifest;
-  std::map<std::string, Digest> expected;
-  try {
-    manifest = nlohmann::json::parse(text.str());
-    const auto& format = manifest.at("format");
-    if (!format.is_string() || format.get<std::string>() != kFormat) {
-      return std::string(kManifest) + " has format " + format.dump() + ", expected \"" + kFormat + "\"";
-    }
-    const auto& step = manifest.at("step");
-    const std::optional<int64_t> named = ParseStepName(FolderName(checkpoint));
-    if (!step.is_number_integer()) return std::string(kManifest) + " step is not an integer";
-    // A folder renamed by hand would otherwise resume with the wrong step count.
-    if (named && step.get<int64_t>() != *named) {
-      return std::string(kManifest) + " says step " + step.dump() + " but the folder is " +
-             FolderName(checkpoint);
-    }
-    for (const auto& [name, info] : manifest.at("files").items()) {
-      // Names come from a file on disk: refuse anything that would reach outside the folder.
-      if (name.empty() || name == "." || name == ".." || name == kManifest ||
-          name.find('/') != std::string::npos) {
-        return std::string(kManifest) + " lists an invalid file name \"" + name + "\"";
-      }
-      const auto& bytes = info.at("bytes");
-      const auto& crc = info.at("crc32c");
-      if (!bytes.is_number_unsigned() || !crc.is_number_unsigned() || crc.get<uint64_t>() > UINT32_MAX) {
-        return std::string(kManifest) + " entry for " + name + " needs unsigned \"bytes\" and \"crc32c\"";
-      }
-      expected[name] = Digest{bytes.get<uint64_t>(), static_cast<uint32_t>(crc.get<uint64_t>())};
-    }
-  } catch (const nlohmann::json::exception& e) {
-    return std::string(kManifest) + " unreadable (" + e.what() + ")";
-  }
-  for (const auto& [name, want] : expected) {
-    const fs::path file = checkpoint / name;
-    if (!fs::is_regular_file(file, ec)) return name + " missing";
-    Digest got;
-    const char* what = "";
-    if (const int error_number = DigestFile(file, false, &got, &what); error_number != 0) {
-      return name + " unreadable (" + what + ": " + ErrorText(error_number) + ")";
-    }
-    if (got.bytes < want.bytes) {
-      return name + " truncated (" + std::to_string(got.bytes) + " of " + std::to_string(want.bytes) +
-             " bytes)";
-    }
-    if (got.bytes > want.bytes) {
-      return name + " size mismatch (" + std::to_string(got.bytes) + " bytes, manifest says " +
-             std::to_string(want.bytes) + ")";
-    }
-    if (got.crc32c != want.crc32c) return name + " checksum mismatch";
+  if (auto problem = FolderProblem(checkpoint, kFormat, &manifest)) return problem;
+  const auto& step = manifest.value("step", nlohmann::json());
+  if (!step.is_number_integer()) return std::string(kManifestFile) + " step is not an integer";
+  // A folder renamed by hand would otherwise resume with the wrong step count.
+  const std::optional<int64_t> named = ParseStepName(FolderName(checkpoint));
+  if (named && step.get<int64_t>() != *named) {
+    return std::string(kManifestFile) + " says step " + step.dump() + " but the folder is " +
+           FolderName(checkpoint);
   }
   return std::nullopt;
 }
@@ -213,59 +106,6 @@ void RemoveLeftovers(const fs::path& dir) {
   }
 }
 
-// Records every file the callback wrote; anything else in the folder would escape the checksums.
-nlohmann::json DescribeFiles(const fs::path& folder) {
-  std::map<std::string, Digest> digests;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(folder, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (!entry.is_regular_file(ec) || entry.is_symlink(ec)) {
-      throw std::runtime_error("cannot save checkpoint: " + entry.path().string() +
-                               " is not a regular file; a checkpoint holds plain files only");
-    }
-    if (name == kManifest) {
-      throw std::runtime_error("cannot save checkpoint: the writer created " + entry.path().string() +
-                               ", a name the store reserves for itself");
-    }
-    Digest digest;
-    const char* what = "";
-    if (const int error_number = DigestFile(entry.path(), true, &digest, &what); error_number != 0) {
-      ThrowIo(entry.path(), what, ErrorText(error_number));
-    }
-    digests[name] = digest;
-  }
-  if (ec) ThrowIo(folder, "listing", ec.message());
-  nlohmann::json files = nlohmann::json::object();
-  for (const auto& [name, digest] : digests)
-    files[name] = {{"bytes", digest.bytes}, {"crc32c", digest.crc32c}};
-  return files;
-}
-
-// Moves the complete folder `from` to `to`, replacing a checkpoint already there without a moment in which
-// neither the old nor the new one exists under some name.
-void Publish(const fs::path& dir, const fs::path& from, const fs::path& to) {
-  std::error_code ec;
-  const bool replacing = fs::exists(to, ec);
-  const fs::path aside =
-      dir / (std::string(kAsidePrefix) + to.filename().string() + "_" + std::to_string(::getpid()));
-  if (replacing) {
-    fs::remove_all(aside, ec);
-    fs::rename(to, aside, ec);
-    if (ec) ThrowIo(to, "rename aside", ec.message());
-  }
-  fs::rename(from, to, ec);
-  if (ec) {
-    const std::string reason = ec.message();
-    if (replacing) fs::rename(aside, to, ec);  // put the old one back
-    ThrowIo(from, "rename to " + to.string(), reason);
-  }
-  SyncDirectoryOrThrow(dir);
-  if (replacing) {
-    fs::remove_all(aside, ec);
-    if (ec) ThrowIo(aside, "removal of the replaced checkpoint", ec.message());
-  }
-}
-
 }  // namespace
 
 CheckpointStore::CheckpointStore(const fs::path& run_dir, int keep)
@@ -280,36 +120,26 @@ fs::path CheckpointStore::Save(int64_t step, const std::function<void(const fs::
   if (!fs::is_directory(dir_, ec)) {
     fs::create_directories(dir_, ec);
     if (ec) ThrowIo(dir_, "creating the folder", ec.message());
-    SyncDirectoryOrThrow(dir_.parent_path());
+    SyncFolder(dir_.parent_path(), "checkpoint");
   }
   RemoveLeftovers(dir_);
 
-  const fs::path temporary = dir_ / (std::string(kTemporaryPrefix) + "step_" + std::to_string(step) + "_" +
-                                     std::to_string(::getpid()));
+  const std::string pid = std::to_string(::getpid());
   const fs::path final_path = dir_ / StepName(step);
-  fs::create_directory(temporary, ec);
-  if (ec) ThrowIo(temporary, "creating the folder", ec.message());
-  try {
-    write(temporary);
-    const nlohmann::json manifest = {
-        {"format", kFormat}, {"step", step}, {"files", DescribeFiles(temporary)}};
-    const std::string text = manifest.dump(2) + "\n";
-    // Last, so a folder with a manifest is a folder whose files are complete; this also fsyncs the folder.
-    WriteFileAtomically(temporary / kManifest, text);
-    Publish(dir_, temporary, final_path);
-  } catch (...) {
-    fs::remove_all(temporary, ec);
-    throw;
-  }
+  PublishFolder(
+      {.destination = final_path,
+       .temporary = dir_ / (std::string(kTemporaryPrefix) + "step_" + std::to_string(step) + "_" + pid),
+       .aside = dir_ / (std::string(kAsidePrefix) + final_path.filename().string() + "_" + pid)},
+      {{"format", kFormat}, {"step", step}}, write, "checkpoint");
 
   // Checkpoints beyond the one just saved come from a future this run abandoned when it resumed from an
-  // earlier step; left in place, the next resume would jump back into that other history.
+  // earlier step (they were refused); left in place, the next resume would jump back into that history.
   std::vector<fs::path> checkpoints = List();
   bool removed = false;
   for (const fs::path& checkpoint : checkpoints) {
     if (StepOf(checkpoint) > step) {
-      RemoveCheckpointFolder(dir_, checkpoint);
-      removed = true;
+      SetAside(checkpoint,
+               "a later step than step " + std::to_string(step) + ", which the run continued from instead");
     }
   }
   std::erase_if(checkpoints, [step](const fs::path& p) { return StepOf(p) > step; });
@@ -317,7 +147,7 @@ fs::path CheckpointStore::Save(int64_t step, const std::function<void(const fs::
     RemoveCheckpointFolder(dir_, checkpoints[i]);
     removed = true;
   }
-  if (removed) SyncDirectoryOrThrow(dir_);
+  if (removed) SyncFolder(dir_, "checkpoint");
   return final_path;
 }
 
@@ -330,6 +160,49 @@ std::optional<fs::path> CheckpointStore::LatestValid(
     if (warn) warn("refusing checkpoint " + it->string() + ": " + *problem + "; trying the previous one");
   }
   return std::nullopt;
+}
+
+std::optional<fs::path> CheckpointStore::LoadNewest(const std::function<void(const fs::path&)>& load,
+                                                    const std::function<void(const std::string&)>& warn) {
+  const std::vector<fs::path> checkpoints = List();
+  std::vector<std::pair<fs::path, std::string>> refused;
+  for (auto it = checkpoints.rbegin(); it != checkpoints.rend(); ++it) {
+    std::optional<std::string> problem = Problem(*it);
+    if (!problem) {
+      try {
+        load(*it);
+      } catch (const InputError& e) {
+        problem = e.what();
+      }
+    }
+    if (!problem) {
+      for (const auto& [checkpoint, reason] : refused) SetAside(checkpoint, reason);
+      return *it;
+    }
+    if (warn) warn("refusing checkpoint " + it->string() + ": " + *problem + "; trying the previous one");
+    refused.emplace_back(*it, *problem);
+  }
+  if (refused.empty()) return std::nullopt;
+  std::string message = "no usable checkpoint in " + dir_.string() + ":";
+  for (const auto& [checkpoint, reason] : refused) message += "\n  " + checkpoint.string() + ": " + reason;
+  throw CheckpointsRefused(message +
+                           "\nnothing in the run folder was changed; to start the run over on purpose, train "
+                           "it again with --force, or into a new --out");
+}
+
+void CheckpointStore::SetAside(const fs::path& checkpoint, const std::string& reason) {
+  const fs::path refused = refused_dir();
+  std::error_code ec;
+  fs::create_directories(refused, ec);
+  if (ec) ThrowIo(refused, "creating the folder", ec.message());
+  // A step refused twice (in two resumes) keeps both copies.
+  fs::path target = refused / checkpoint.filename();
+  for (int k = 2; fs::exists(target, ec); ++k)
+    target = refused / (checkpoint.filename().string() + "." + std::to_string(k));
+  fs::rename(checkpoint, target, ec);
+  if (ec) ThrowIo(checkpoint, "moving it to " + refused.string(), ec.message());
+  WriteFileAtomically(target.string() + ".txt", "refused: " + reason + "\n");
+  SyncFolder(dir_, "checkpoint");
 }
 
 void CheckpointStore::Verify(const fs::path& checkpoint) {

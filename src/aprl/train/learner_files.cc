@@ -6,6 +6,7 @@
 
 #include "aprl/agent/agent_state.h"
 #include "aprl/core/atomic_file.h"
+#include "aprl/train/checkpoint_store.h"
 #include "aprl/train/run_action_limits.h"
 
 namespace aprl {
@@ -30,15 +31,21 @@ void SaveLearnerFiles(const std::filesystem::path& dir, DroqAgent& agent, const 
 }
 
 nlohmann::json LoadLearnerFiles(const std::filesystem::path& checkpoint, DroqAgent& agent,
-                                ReplayBuffer& buffer, SafetyCritic* safety) {
+                                ReplayBuffer& buffer, SafetyCritic* safety,
+                                const std::function<void(const nlohmann::json&)>& check_state) {
   const std::filesystem::path state_path = StateFilePath(checkpoint);
   std::ifstream in(state_path);
   nlohmann::json state;
-  try {
+  ReadState(state_path.string(), [&] {
     state = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(state_path.string() + ": " + e.what());
-  }
+    check_state(state);
+    const int64_t step = state.at("step").get<int64_t>();
+    // A state copied into another checkpoint's folder would resume with the wrong history.
+    if (step != CheckpointStore::StepOf(checkpoint)) {
+      throw InputError("says step " + std::to_string(step) + " but its checkpoint is " +
+                       checkpoint.filename().string());
+    }
+  });
   LoadAgent(agent, checkpoint / kAgentFile);
   buffer = ReplayBuffer::Load(checkpoint / kReplayFile);
   if (safety) LoadSafetyCritic(*safety, checkpoint / kSafetyCriticFile);

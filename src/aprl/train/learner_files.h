@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -30,8 +31,11 @@ inline constexpr char kSafetyCriticFile[] = "safety_critic.safetensors";
 void SaveLearnerFiles(const std::filesystem::path& dir, DroqAgent& agent, const ReplayBuffer& buffer,
                       SafetyCritic* safety, const nlohmann::json& state);
 // Reads them back from a checked checkpoint; returns the state document (InputError naming a bad file).
+// check_state(state) runs first, before anything is loaded: it throws InputError (nlohmann::json::exception
+// for a missing key) when the document is not this trainer's; the state's step must be the folder's.
 nlohmann::json LoadLearnerFiles(const std::filesystem::path& checkpoint, DroqAgent& agent,
-                                ReplayBuffer& buffer, SafetyCritic* safety);
+                                ReplayBuffer& buffer, SafetyCritic* safety,
+                                const std::function<void(const nlohmann::json&)>& check_state);
 // The state document's path in `checkpoint`, for error messages.
 std::filesystem::path StateFilePath(const std::filesystem::path& checkpoint);
 

@@ -34,9 +34,17 @@ MetricsTable MetricsTable::Read(const std::filesystem::path& path) {
   std::string line;
   if (!std::getline(in, line) || line.empty()) throw InputError(path.string() + " has no header row");
   table.columns_ = SplitCsvLine(line);
-  while (std::getline(in, line)) {
+  for (int number = 2; std::getline(in, line); ++number) {
     const std::vector<std::string> cells = SplitCsvLine(line);
-    if (cells.size() != table.columns_.size()) continue;  // a row cut short by a crash mid-write
+    if (cells.size() != table.columns_.size()) {
+      // Only the file's last line may be a row a crash cut short; anywhere else the file was damaged.
+      if (!in.eof()) {
+        table.skipped_.push_back(path.string() + " line " + std::to_string(number) + ": " +
+                                 std::to_string(cells.size()) + " cells where the header has " +
+                                 std::to_string(table.columns_.size()) + "; the row was skipped");
+      }
+      continue;
+    }
     std::vector<double> row;
     for (const auto& cell : cells) row.push_back(ParseCell(cell));
     table.rows_.push_back(std::move(row));

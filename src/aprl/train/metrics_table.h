@@ -21,6 +21,9 @@ class MetricsTable {
   size_t rows() const { return rows_.size(); }
   // The value in the last row, or nullopt when there are no rows or no such column.
   std::optional<double> Last(const std::string& column) const;
+  // One line per row that was skipped because its cells do not match the header ("<file> line <n>: ...").
+  // A last row cut short by a crash (no final newline) is dropped without a note: the run rewrites it.
+  const std::vector<std::string>& skipped() const { return skipped_; }
 
  private:
   std::optional<size_t> Index(const std::string& column) const;
@@ -28,6 +31,7 @@ class MetricsTable {
   std::filesystem::path path_;
   std::vector<std::string> columns_;
   std::vector<std::vector<double>> rows_;
+  std::vector<std::string> skipped_;
 };
 
 }  // namespace aprl

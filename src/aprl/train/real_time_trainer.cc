@@ -10,7 +10,6 @@
 #include "aprl/core/atomic_file.h"
 #include "aprl/core/error.h"
 #include "aprl/core/percentile.h"
-#include "aprl/core/realtime_priority.h"
 #include "aprl/train/learner_files.h"
 #include "aprl/train/run_action_limits.h"
 #include "aprl/train/run_folder.h"
@@ -32,25 +31,6 @@ const Config& CheckedForRealRobot(const Config& config) {
         "with `aprl robot`");
   }
   return config;
-}
-
-// Whether someone stood the robot up (--auto-reset): its trunk within 30° of upright (the z axis of the
-// IMU quaternion w, x, y, z) and every joint within 0.3 rad of the nominal pose.
-bool Standing(const LowState& state) {
-  const std::array<float, 4>& q = state.imu.quaternion;
-  const double up_z = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
-  if (up_z < std::cos(30.0 * M_PI / 180)) return false;
-  const JointVector nominal = NominalPose();
-  for (int j = 0; j < kNumJoints; ++j)
-    if (std::abs(state.motors[j].q - nominal[j]) > 0.3) return false;
-  return true;
-}
-
-// --auto-reset stands the robot up by itself after a fall, a watchdog or the power limit; a hot joint and
-// the emergency stop always need the operator.
-bool AutoClearable(const std::optional<Intervention>& reason) {
-  return !reason || *reason == Intervention::kStateTimeout || *reason == Intervention::kTargetTimeout ||
-         *reason == Intervention::kPowerLimit;
 }
 
 nlohmann::json DriverJson(const DriverCounters& c) {
@@ -142,16 +122,21 @@ RealTimeTrainer::~RealTimeTrainer() {
 void RealTimeTrainer::Connect() { robot_.WaitForState(); }
 
 int64_t RealTimeTrainer::ResumeFromCheckpoint() {
-  const auto latest = checkpoints_.LatestValid(log_);
+  auto check = [](const nlohmann::json& s) {
+    if (s.at("format").get<int>() != kStateFormat || !s.value("real_time", false))
+      throw InputError("not a checkpoint of `aprl robot` (state format " + std::to_string(kStateFormat) +
+                       ")");
+  };
+  const auto latest = checkpoints_.LoadNewest(
+      [&](const std::filesystem::path& checkpoint) {
+        const nlohmann::json s = LoadLearnerFiles(checkpoint, agent_, buffer_, nullptr, check);
+        ReadState(StateFilePath(checkpoint).string(), [&] {
+          ReadCounters(s, counters_);
+          RestoreLearningState(s, soft_limit_, surprise_, interval_);
+        });
+      },
+      log_);
   if (latest) {
-    const nlohmann::json s = LoadLearnerFiles(*latest, agent_, buffer_, nullptr);
-    const std::string origin = StateFilePath(*latest).string();
-    ReadState(origin, [&] {
-      if (s.at("format").get<int>() != kStateFormat || !s.value("real_time", false))
-        throw InputError("not a checkpoint of `aprl robot`");
-      ReadCounters(s, counters_);
-      RestoreLearningState(s, soft_limit_, surprise_, interval_);
-    });
     counters_.shrinks = soft_limit_.shrinks();
     counters_.resets = soft_limit_.resets();
     soft_limit_value_ = soft_limit_.value();
@@ -204,110 +189,6 @@ bool RealTimeTrainer::Run(const std::atomic<bool>& stop) {
   }
   Finish();
   return true;
-}
-
-// ---- control thread -------------------------------------------------------------------------------
-
-void RealTimeTrainer::ControlLoop(const std::atomic<bool>& stop) {
-  if (config_.real.control_priority > 0 && !SetRealtimePriority(config_.real.control_priority))
-    log_("the control thread runs without real-time priority (needs root or CAP_SYS_NICE)");
-  Go1Driver& driver = robot_.driver();
-  std::optional<Eigen::VectorXf> observation = StartEpisode("ready to start", stop);
-  while (observation && !Halted(stop) && control_step_.load() < config_.train.steps) {
-    const bool paused = driver.paused();
-    const bool stopped = driver.mode() == DriverMode::kDamping || driver.mode() == DriverMode::kSitting;
-    if (paused || stopped) {
-      if (episode_length_ > 0) {  // the episode in progress ends here
-        Transition end;
-        end.is_step = false;
-        end.episode_end = true;
-        end.episode_return = episode_return_;
-        end.episode_length = episode_length_;
-        inbox_.Push(std::move(end));
-      }
-      if (paused) log_("paused by the remote at step " + std::to_string(control_step_.load()));
-      while (driver.paused() && !Halted(stop)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (paused) log_("collecting again");
-      // after a pause the driver follows targets again from the held pose: a fresh episode, no operator
-      observation =
-          StartEpisode(stopped ? "the driver stopped (" + DriverModeName(driver.mode()) + ")" : "", stop);
-      continue;
-    }
-    const double soft_limit = soft_limit_value_.load();
-    snapshot_.TryTake(control_actor_, &policy_version_);
-    const Eigen::VectorXf action =
-        control_limits_.Constrain(ChooseAction(*observation, soft_limit, control_step_.load()), soft_limit);
-    if (!action.allFinite()) {
-      throw TrainingDiverged("the policy produced a non-finite action at step " +
-                             std::to_string(control_step_.load()) + "; nothing was sent to the robot");
-    }
-    const StepResult result = task_.Step(control_limits_.Executed(action));
-    episode_return_ += result.reward;
-    ++episode_length_;
-    Transition t;
-    t.observation = *observation;
-    t.action = action;
-    t.reward = static_cast<float>(result.reward);
-    t.discount = result.terminated ? 0.0f : 1.0f;
-    t.next_observation = result.observation;
-    t.fell = result.terminated;
-    t.forward_velocity = result.diagnostics.forward_velocity;
-    t.reward_terms = result.reward_terms;
-    t.soft_limit = soft_limit;
-    t.lateness_ms = robot_.last_lateness_ms();
-    t.missed_deadlines = robot_.missed_deadlines();
-    t.episode_end = result.terminated || result.truncated;
-    t.episode_return = episode_return_;
-    t.episode_length = episode_length_;
-    inbox_.Push(std::move(t));
-    ++control_step_;
-    if (result.terminated) {
-      observation = StartEpisode("fell at step " + std::to_string(control_step_.load()), stop);
-    } else if (result.truncated) {
-      observation = StartEpisode("", stop);
-    } else {
-      observation = result.observation;
-    }
-  }
-  driver.Relax();
-}
-
-Eigen::VectorXf RealTimeTrainer::ChooseAction(const Eigen::VectorXf& observation, double soft_limit,
-                                              int64_t step) {
-  if (step < config_.train.start_training)
-    return control_limits_.RandomAction(soft_limit, config_.train.exploration_eps, warmup_rng_);
-  return control_actor_.SampleAction(observation, explore_rng_, act_workspace_, act_sample_);
-}
-
-std::optional<Eigen::VectorXf> RealTimeTrainer::StartEpisode(const std::string& why,
-                                                             const std::atomic<bool>& stop) {
-  episode_return_ = 0;
-  episode_length_ = 0;
-  Go1Driver& driver = robot_.driver();
-  if (!why.empty()) {
-    driver.Relax();
-    const std::optional<Intervention> reason = driver.stop_reason();
-    const std::string what = reason ? why + ": " + InterventionName(*reason) : why;
-    const bool automatic = options_.auto_reset && AutoClearable(reason) && WaitUntilStanding(stop);
-    if (Halted(stop)) return std::nullopt;
-    if (!automatic) {
-      if (!prompt_(what + ". Stand the robot up in a clear space, then press Enter")) return std::nullopt;
-    }
-    driver.ClearStop();
-  }
-  return task_.Reset();
-}
-
-bool RealTimeTrainer::WaitUntilStanding(const std::atomic<bool>& stop) {
-  const auto give_up = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                          std::chrono::duration<double>(config_.real.reset_timeout));
-  while (!Halted(stop) && Clock::now() < give_up) {
-    double age = 0;
-    const std::optional<LowState> state = robot_.driver().LatestState(&age);
-    if (state && age < config_.real.state_timeout && Standing(*state)) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
 }
 
 // ---- learner thread -------------------------------------------------------------------------------
@@ -432,7 +313,8 @@ void RealTimeTrainer::SaveCheckpoint() {
 }
 
 void RealTimeTrainer::Finish() {
-  SaveAgentNetworks(agent_, run_dir_ / kFinalFolder);
+  WriteFinalFolder(run_dir_, counters_.step,
+                   [this](const std::filesystem::path& folder) { SaveAgentNetworks(agent_, folder); });
   nlohmann::json summary = RunSummary(counters_, soft_limit_, config_.limits);
   summary.update(TimingJson());
   WriteFileAtomically(run_dir_ / kSummaryFile, summary.dump(2) + "\n");

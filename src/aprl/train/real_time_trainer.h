@@ -57,12 +57,16 @@ class RealTimeTrainer {
 
   // Waits for the robot's first state (std::runtime_error naming the address when none comes).
   void Connect();
-  // Continues the learning state of the newest valid checkpoint (the robot starts a fresh episode);
-  // returns its step, 0 when there is none.
+  // Continues the learning state of the newest usable checkpoint (the robot starts a fresh episode);
+  // returns its step, 0 when there is none. Refused checkpoints go to checkpoints/refused/;
+  // CheckpointsRefused (nothing changed) when there are checkpoints and none is usable.
   int64_t ResumeFromCheckpoint();
   // Trains until config.train.steps or until `stop` becomes true (then it checkpoints and returns false).
   // Returns true when the run is complete (final networks and summary.json written).
   bool Run(const std::atomic<bool>& stop);
+  // Writes final/ and summary.json from the current learning state: the end of Run, or the ending a resumed
+  // run whose steps are all done still lacks.
+  void Finish();
   // Called by the learner thread before every update (tests inject a stall with it).
   void set_update_hook(std::function<void()> hook) { update_hook_ = std::move(hook); }
 
@@ -90,7 +94,6 @@ class RealTimeTrainer {
   void Update();
   void EndInterval();
   void SaveCheckpoint();
-  void Finish();
   void ShowProgress(bool force);
   // Agent updates per environment step of this session since the learning began (1 = the configured utd).
   double UpdatesPerStep() const;

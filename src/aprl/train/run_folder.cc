@@ -1,13 +1,21 @@
 #include "aprl/train/run_folder.h"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <system_error>
 
 #include "aprl/core/atomic_file.h"
 #include "aprl/core/error.h"
+#include "aprl/core/folder_manifest.h"
 
 namespace aprl {
 namespace {
+
+constexpr char kFinalFormat[] = "aprl-final-1";
+// final/ while it is written, and the one it replaces meanwhile (both cleared by the next WriteFinalFolder).
+constexpr char kFinalTemporary[] = ".tmp_final";
+constexpr char kFinalAside[] = ".tmp_old_final";
 
 constexpr const char* kRunFiles[] = {kRunConfigFile, kMetricsFile, kSummaryFile, "checkpoints",
                                      kFinalFolder,   kEvalFolder,  kVideoFolder};
@@ -54,6 +62,38 @@ void AddToSummary(const std::filesystem::path& dir, const std::string& key, cons
   if (!summary.is_object()) summary = nlohmann::json::object();
   summary[key] = value;
   WriteJsonFile(dir / kSummaryFile, summary);
+}
+
+void WriteFinalFolder(const std::filesystem::path& dir, int64_t step,
+                      const std::function<void(const std::filesystem::path&)>& write) {
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with(kFinalTemporary) || name.starts_with(kFinalAside))
+      std::filesystem::remove_all(entry);
+  }
+  if (error) throw std::runtime_error("cannot list " + dir.string() + ": " + error.message());
+  const std::string pid = std::to_string(::getpid());
+  PublishFolder({.destination = dir / kFinalFolder,
+                 .temporary = dir / (std::string(kFinalTemporary) + "_" + pid),
+                 .aside = dir / (std::string(kFinalAside) + "_" + pid)},
+                {{"format", kFinalFormat}, {"step", step}}, write, "the final networks");
+}
+
+std::optional<std::string> IncompleteEnding(const std::filesystem::path& dir, const Config& config) {
+  const std::filesystem::path summary_path = dir / kSummaryFile;
+  const std::optional<nlohmann::json> summary = ReadJsonFile(summary_path);
+  if (!summary || !summary->is_object()) return summary_path.string() + " is missing or unreadable";
+  const int64_t steps = summary->value("steps", int64_t{0});
+  if (steps < config.train.steps) {
+    return summary_path.string() + " reports " + std::to_string(steps) + " of " +
+           std::to_string(config.train.steps) + " steps";
+  }
+  if (config.train.eval_seconds > 0 && !summary->contains("eval"))
+    return summary_path.string() + " has no end-of-training evaluation";
+  if (auto problem = FolderProblem(dir / kFinalFolder, kFinalFormat))
+    return (dir / kFinalFolder).string() + ": " + *problem;
+  return std::nullopt;
 }
 
 void WriteEvalResult(const std::filesystem::path& dir, const std::string& name, const nlohmann::json& value) {

@@ -2,7 +2,9 @@
 // checkpoints/ and final/. Creating one refuses to overwrite an existing run unless forced.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -30,6 +32,15 @@ void CreateRunFolder(const std::filesystem::path& dir, const Config& config, boo
 void WriteRunConfig(const std::filesystem::path& dir, const Config& config);
 // Sets `key` of the run's summary.json (creating the file if needed), e.g. the final evaluation.
 void AddToSummary(const std::filesystem::path& dir, const std::string& key, const nlohmann::json& value);
+// Publishes the run's final/ whole (core/folder_manifest.h): write(folder) fills a temporary sibling, a
+// manifest of the files and `step` is added, and it replaces final/ in one rename. What an interrupted one
+// left behind is cleared first.
+void WriteFinalFolder(const std::filesystem::path& dir, int64_t step,
+                      const std::function<void(const std::filesystem::path&)>& write);
+// Why the run in `dir` with `config` is not complete, or nullopt when it is. Complete means: final/ checks
+// out against its manifest, and summary.json reports train.steps steps and, when train.eval_seconds > 0, the
+// end-of-training evaluation. A run killed or out of disk space during its ending is not complete.
+std::optional<std::string> IncompleteEnding(const std::filesystem::path& dir, const Config& config);
 // Writes `value` to dir/eval/<name>.json (atomically), e.g. an evaluation in a scenario.
 void WriteEvalResult(const std::filesystem::path& dir, const std::string& name, const nlohmann::json& value);
 // Writes `value` as indented JSON to `path` in one atomic step.

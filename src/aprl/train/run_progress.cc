@@ -35,8 +35,10 @@ void ReadMetrics(const std::filesystem::path& dir, RunProgress& progress) {
 RunProgress ReadRunProgress(const std::filesystem::path& dir) {
   RunProgress progress;
   if (!std::filesystem::exists(dir / kRunConfigFile)) return progress;
+  Config config;
   try {
-    progress.total_steps = LoadRunConfig(dir).train.steps;
+    config = LoadRunConfig(dir);
+    progress.total_steps = config.train.steps;
     progress.seconds_since_update = SecondsSinceWrite(dir / kRunConfigFile);
     const std::vector<std::filesystem::path> checkpoints = CheckpointStore(dir).List();
     if (!checkpoints.empty()) progress.step = CheckpointStore::StepOf(checkpoints.back());
@@ -47,8 +49,8 @@ RunProgress ReadRunProgress(const std::filesystem::path& dir) {
     return progress;
   }
   progress.state = RunProgress::State::kStarted;
-  const auto summary = ReadJsonFile(dir / kSummaryFile);
-  if (summary && summary->value("steps", int64_t{0}) >= progress.total_steps) {
+  if (!IncompleteEnding(dir, config)) {
+    const auto summary = ReadJsonFile(dir / kSummaryFile);
     progress.state = RunProgress::State::kFinished;
     progress.step = summary->value("steps", progress.step);
     progress.falls = summary->value("falls", progress.falls);

@@ -20,7 +20,8 @@ struct RunProgress {
   std::string problem;              // why the folder is unreadable
 };
 
-// The progress of the run in `dir`. Finished means summary.json reports train.steps steps.
+// The progress of the run in `dir`. Finished means its ending is complete (run_folder.h, IncompleteEnding):
+// final/ checks out and summary.json reports train.steps steps and the evaluation.
 RunProgress ReadRunProgress(const std::filesystem::path& dir);
 // "pending", "started", "finished" or "unreadable".
 std::string StateName(RunProgress::State state);

@@ -1,6 +1,7 @@
 #include "aprl/train/sweep.h"
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 #include <sstream>
 
@@ -103,6 +104,14 @@ std::vector<std::string> ParseMethods(const std::string& text) {
   std::vector<std::string> methods;
   for (const std::string& method : Split(text, ',')) {
     if (method.empty()) throw InputError("--methods '" + text + "': empty method name");
+    // A method names a preset, configs/<method>.toml, and its runs' folders: a path would reach elsewhere.
+    const bool name = std::all_of(method.begin(), method.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    });
+    if (!name) {
+      throw InputError("--methods '" + text + "': '" + method +
+                       "' is not a preset name (letters, digits, _ and -); choose from " + PresetList());
+    }
     if (std::find(methods.begin(), methods.end(), method) != methods.end()) {
       throw InputError("--methods '" + text + "': " + method + " is listed twice");
     }

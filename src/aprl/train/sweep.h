@@ -33,7 +33,8 @@ struct SweepRun {
 
 // "0-4", "0,2,7" or "0-2,5" as a list of distinct seeds in order; InputError on anything else.
 std::vector<int> ParseSeeds(const std::string& text);
-// "aprl,restricted" as a list; InputError for an empty name or a repeated one.
+// "aprl,restricted" as a list; InputError for an empty name, a repeated one, or one that is not a preset
+// name (letters, digits, _ and -: no path).
 std::vector<std::string> ParseMethods(const std::string& text);
 
 class Sweep {

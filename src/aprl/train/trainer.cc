@@ -6,6 +6,7 @@
 #include "aprl/agent/agent_state.h"
 #include "aprl/core/atomic_file.h"
 #include "aprl/core/error.h"
+#include "aprl/core/fault_injection.h"
 #include "aprl/train/run_action_limits.h"
 #include "aprl/train/run_folder.h"
 
@@ -22,17 +23,6 @@ SimSettings ResolvedSim(const Config& c) {
   SimSettings sim = c.sim;
   sim.scene = ResolveDataPath(sim.scene).string();
   return sim;
-}
-
-std::string FormatDuration(double seconds) {
-  const int s = static_cast<int>(seconds + 0.5);
-  char text[32];
-  if (s >= 3600) {
-    std::snprintf(text, sizeof(text), "%dh%02dm", s / 3600, (s / 60) % 60);
-  } else {
-    std::snprintf(text, sizeof(text), "%dm%02ds", s / 60, s % 60);
-  }
-  return text;
 }
 
 }  // namespace
@@ -66,8 +56,8 @@ Trainer::Trainer(const Config& config, const std::filesystem::path& run_dir,
 Trainer::~Trainer() = default;
 
 int64_t Trainer::ResumeFromCheckpoint() {
-  const auto latest = checkpoints_.LatestValid(log_);
-  if (latest) LoadCheckpoint(*latest);
+  checkpoints_.LoadNewest([this](const std::filesystem::path& checkpoint) { LoadCheckpoint(checkpoint); },
+                          log_);
   // Rows after the checkpoint are rewritten by this session, identically.
   MetricsWriter::TruncateAfter(run_dir_ / kMetricsFile, counters_.step);
   return counters_.step;
@@ -166,7 +156,7 @@ bool Trainer::Run(const std::atomic<bool>& stop, int64_t pause_at) {
     metrics_writer_ = std::make_unique<MetricsWriter>(run_dir_ / kMetricsFile, IntervalMetrics::Columns());
   session_start_ = interval_start_ = Now();
   wall_at_session_start_ = counters_.wall_seconds;
-  steps_at_session_start_ = counters_.step;
+  rate_.Clear();
   const int64_t total = config_.train.steps;
   while (counters_.step < total) {
     if (stop.load() || (pause_at > 0 && counters_.step >= pause_at)) {
@@ -182,6 +172,7 @@ bool Trainer::Run(const std::atomic<bool>& stop, int64_t pause_at) {
     if (counters_.step % config_.train.log_every == 0) EndInterval();
     if (counters_.step % config_.train.checkpoint_every == 0 || counters_.step == total) SaveCheckpoint();
     ShowProgress(false);
+    FaultPoint("step:" + std::to_string(counters_.step));
   }
   ShowProgress(true);
   progress_.Finish();
@@ -199,19 +190,14 @@ void Trainer::ShowProgress(bool force) {
   const double now = Now();
   if (!force && now - last_progress_ < 1.0) return;
   last_progress_ = now;
-  const double elapsed = now - session_start_;
-  const double rate =
-      elapsed > 0 ? static_cast<double>(counters_.step - steps_at_session_start_) / elapsed : 0;
-  const double eta = rate > 0 ? static_cast<double>(config_.train.steps - counters_.step) / rate : 0;
-  char limit[16] = "-";
-  if (UsesSoftLimit(config_.limits)) std::snprintf(limit, sizeof(limit), "%.3f", soft_limit_.value());
-  char text[256];
-  std::snprintf(text, sizeof(text),
-                "step %lld/%d | %.1f steps/s | ETA %s | return %.1f | v %.2f m/s | A %s | falls %lld",
-                static_cast<long long>(counters_.step), config_.train.steps, rate,
-                FormatDuration(eta).c_str(), interval_.episode_return(), interval_.forward_velocity(), limit,
-                static_cast<long long>(counters_.falls));
-  progress_.Show(text);
+  ProgressFields fields{.step = counters_.step,
+                        .total = config_.train.steps,
+                        .steps_per_second = rate_.Add(now, counters_.step),
+                        .episode_return = interval_.episode_return(),
+                        .forward_velocity = interval_.forward_velocity(),
+                        .falls = counters_.falls};
+  if (UsesSoftLimit(config_.limits)) fields.soft_limit = soft_limit_.value();
+  progress_.Show(ProgressText(fields));
 }
 
 nlohmann::json Trainer::StateJson() const {
@@ -229,9 +215,22 @@ nlohmann::json Trainer::StateJson() const {
   return s;
 }
 
+void Trainer::CheckState(const nlohmann::json& s) const {
+  const int format = s.at("format").get<int>();
+  if (format != kStateFormat) {
+    throw InputError("state format " + std::to_string(format) + ", this version of aprl reads format " +
+                     std::to_string(kStateFormat));
+  }
+  if (s.value("real_time", false)) throw InputError("a checkpoint of `aprl robot`, not of `aprl train`");
+  const size_t observation = s.at("observation").size();
+  if (observation != static_cast<size_t>(kObservationDim)) {
+    throw InputError("the observation has " + std::to_string(observation) + " values, this task has " +
+                     std::to_string(kObservationDim));
+  }
+}
+
 void Trainer::RestoreStateJson(const nlohmann::json& s, const std::string& origin, bool environment) {
   ReadState(origin, [&] {
-    if (s.at("format").get<int>() != kStateFormat) throw InputError("unknown state format");
     ReadCounters(s, counters_);
     if (environment) {
       episode_return_ = s.at("episode_return").get<double>();
@@ -258,22 +257,28 @@ void Trainer::SaveCheckpoint() {
 
 void Trainer::LoadCheckpoint(const std::filesystem::path& checkpoint, bool environment) {
   const nlohmann::json state =
-      LoadLearnerFiles(checkpoint, agent_, buffer_, safety_ ? &safety_->critic : nullptr);
+      LoadLearnerFiles(checkpoint, agent_, buffer_, safety_ ? &safety_->critic : nullptr,
+                       [this](const nlohmann::json& s) { CheckState(s); });
   RestoreStateJson(state, StateFilePath(checkpoint).string(), environment);
   log_((environment ? "resumed from " : "continuing the learning state of ") + checkpoint.string() +
        " at step " + std::to_string(counters_.step));
 }
 
 void Trainer::Finish() {
-  SaveAgentNetworks(agent_, run_dir_ / kFinalFolder);
-  if (safety_) {
+  FaultPoint("finish");
+  WriteFinalFolder(run_dir_, counters_.step, [this](const std::filesystem::path& folder) {
+    SaveAgentNetworks(agent_, folder);
+    if (!safety_) return;
     TensorMap tensors;
     std::map<std::string, std::string> metadata;
     AddSafetyCriticTensors(safety_->critic, /*training_state=*/false, tensors, metadata);
-    SaveSafetensors(run_dir_ / kFinalFolder / kSafetyCriticFile, tensors, metadata);
-  }
-  WriteFileAtomically(run_dir_ / kSummaryFile,
-                      RunSummary(counters_, soft_limit_, config_.limits).dump(2) + "\n");
+    SaveSafetensors(folder / kSafetyCriticFile, tensors, metadata);
+  });
+  FaultPoint("final");
+  nlohmann::json summary = RunSummary(counters_, soft_limit_, config_.limits);
+  if (evaluate_) summary.update(evaluate_(agent_));
+  // Last: a summary.json that reports every step is what marks the run complete.
+  WriteFileAtomically(run_dir_ / kSummaryFile, summary.dump(2) + "\n");
 }
 
 }  // namespace aprl

@@ -23,6 +23,7 @@
 #include "aprl/train/interval_metrics.h"
 #include "aprl/train/learner_files.h"
 #include "aprl/train/metrics_writer.h"
+#include "aprl/train/progress_text.h"
 
 namespace aprl {
 
@@ -34,8 +35,9 @@ class Trainer {
           std::function<void(const std::string&)> log, bool terminal);
   ~Trainer();
 
-  // Continues from the newest valid checkpoint of the run folder, if there is one; returns its step (0 when
-  // starting fresh). Refused checkpoints are reported through `log`.
+  // Continues from the newest usable checkpoint of the run folder, if there is one; returns its step (0 when
+  // the folder has no checkpoint). Refused checkpoints are reported through `log` and moved to
+  // checkpoints/refused/; CheckpointsRefused (nothing changed) when there are checkpoints and none is usable.
   int64_t ResumeFromCheckpoint();
   // Fine-tuning: takes the learning state of another run's `checkpoint` (networks, optimisers, replay
   // buffer, limit state, counters) into this trainer's own environment, where the robot starts a fresh
@@ -44,9 +46,12 @@ class Trainer {
   int64_t ContinueFrom(const std::filesystem::path& checkpoint);
   // Called after every environment step with the new step count (e.g. to record a video clip).
   void set_step_hook(std::function<void(int64_t)> hook) { step_hook_ = std::move(hook); }
+  // What the end of the run adds to summary.json (e.g. {"eval": ...}), computed after final/ is written.
+  void set_evaluation(std::function<nlohmann::json(DroqAgent&)> evaluate) { evaluate_ = std::move(evaluate); }
   // Trains until config.train.steps, or until `stop` becomes true or the step reaches `pause_at` (if > 0):
-  // then it checkpoints and returns false. Returns true when the run is complete (final networks and
-  // summary.json written).
+  // then it checkpoints and returns false. Returns true when the run is complete: final/ published, then
+  // the evaluation, then summary.json, the mark of a complete run, in one write. A run resumed at its last
+  // step only does what its ending still lacks.
   bool Run(const std::atomic<bool>& stop, int64_t pause_at = 0);
 
   int64_t step() const { return counters_.step; }
@@ -70,6 +75,8 @@ class Trainer {
   // `environment` false skips the robot and task state (a checkpoint from another scene).
   void LoadCheckpoint(const std::filesystem::path& checkpoint, bool environment = true);
   nlohmann::json StateJson() const;
+  // InputError when a checkpoint's state document is not one this trainer can continue.
+  void CheckState(const nlohmann::json& state) const;
   void RestoreStateJson(const nlohmann::json& state, const std::string& origin, bool environment);
   void Finish();
   void ShowProgress(bool force);
@@ -78,6 +85,7 @@ class Trainer {
   std::filesystem::path run_dir_;
   std::function<void(const std::string&)> log_;
   std::function<void(int64_t)> step_hook_;
+  std::function<nlohmann::json(DroqAgent&)> evaluate_;
   MujocoGo1 robot_;
   Go1WalkTask task_;
   DroqAgent agent_;
@@ -90,6 +98,7 @@ class Trainer {
   CheckpointStore checkpoints_;
   std::unique_ptr<MetricsWriter> metrics_writer_;
   ProgressLine progress_;
+  StepRate rate_;
   IntervalMetrics interval_;
   RunCounters counters_;
   TransitionBatch batch_;
@@ -97,7 +106,6 @@ class Trainer {
   double episode_return_ = 0;
   int episode_length_ = 0;
   double session_start_ = 0, interval_start_ = 0, last_progress_ = 0, wall_at_session_start_ = 0;
-  int64_t steps_at_session_start_ = 0;
 };
 
 }  // namespace aprl

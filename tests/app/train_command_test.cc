@@ -1,0 +1,211 @@
+// `aprl train` and `aprl resume` against crashes, full disks and damaged files, run as a user runs them:
+// a run killed (or out of disk space) at any point resumes to the uninterrupted run's result, and a resume
+// never destroys what a folder holds.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "testing/run_aprl.h"
+
+namespace aprl {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+namespace fs = std::filesystem;
+
+// kSmallRun for 200 steps with checkpoints at 60, 120, 180 and 200 and a two-episode evaluation at the end.
+const std::string kRun = std::string(" --steps 200") + kSmallRun + " --set train.eval_seconds=0.5";
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void WriteText(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+fs::path Folder(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "train_command_test" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir.parent_path());
+  return dir;
+}
+
+// Every file under `dir` with its bytes and modification time.
+std::map<std::string, std::pair<std::string, fs::file_time_type>> Snapshot(const fs::path& dir) {
+  std::map<std::string, std::pair<std::string, fs::file_time_type>> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file())
+      files[fs::relative(e.path(), dir).string()] = {ReadText(e.path()), e.last_write_time()};
+  }
+  return files;
+}
+
+// What must not depend on interruptions: every final/ file, metrics.csv without its timing columns (the
+// last three) and summary.json without its timings.
+struct RunResult {
+  std::map<std::string, std::string> final_files;
+  std::vector<std::string> metrics;
+  nlohmann::json summary;
+};
+
+RunResult ResultOf(const fs::path& run) {
+  RunResult r;
+  for (const auto& e : fs::directory_iterator(run / "final"))
+    r.final_files[e.path().filename()] = ReadText(e.path());
+  std::ifstream in(run / "metrics.csv");
+  for (std::string line; std::getline(in, line);) {
+    for (int k = 0; k < 3; ++k) line = line.substr(0, line.rfind(','));
+    r.metrics.push_back(line);
+  }
+  r.summary = nlohmann::json::parse(ReadText(run / "summary.json"));
+  r.summary.erase("wall_seconds");
+  r.summary.erase("env_steps_per_s");
+  return r;
+}
+
+class CrashTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const fs::path whole = Folder("uninterrupted");
+    const CommandRun run = RunAprl("train --out " + whole.string() + kRun);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    uninterrupted_ = new RunResult(ResultOf(whole));
+    ASSERT_TRUE(uninterrupted_->summary.contains("eval"));
+    ASSERT_EQ(uninterrupted_->final_files.size(), 6u);  // five networks and the manifest
+  }
+  static void TearDownTestSuite() { delete uninterrupted_; }
+
+  // Trains with APRL_FAULT=`fault` (the run dies or fails there), then resumes once; the result must be the
+  // uninterrupted run's.
+  static void CrashAndResume(const std::string& fault) {
+    SCOPED_TRACE(fault);
+    std::string name = fault;
+    std::replace_if(
+        name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
+    const fs::path dir = Folder(name);
+    const CommandRun crashed = RunAprl("train --out " + dir.string() + kRun, "APRL_FAULT=" + fault);
+    ASSERT_NE(crashed.exit_code, 0) << "the fault never happened: " << crashed.err;
+    const CommandRun resumed = RunAprl("resume --run " + dir.string());
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+    EXPECT_THAT(resumed.out, HasSubstr("run complete"));
+    const RunResult result = ResultOf(dir);
+    EXPECT_EQ(result.final_files, uninterrupted_->final_files);
+    EXPECT_EQ(result.metrics, uninterrupted_->metrics);
+    EXPECT_EQ(result.summary, uninterrupted_->summary);
+    const CommandRun again = RunAprl("resume --run " + dir.string());
+    EXPECT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_THAT(again.out, HasSubstr("run already complete at step 200"));
+  }
+
+  static RunResult* uninterrupted_;
+};
+
+RunResult* CrashTest::uninterrupted_ = nullptr;
+
+// After the last checkpoint: before final/, in the middle of one of its files, after it, during the
+// evaluation; and the disk full while final/ or summary.json is written.
+TEST_F(CrashTest, ResumeFinishesAnInterruptedEnding) {
+  for (const char* fault : {"kill@finish", "kill@write:actor.safetensors", "kill@final", "kill@eval:1",
+                            "fail@write:critics.safetensors", "fail@write:summary.json"}) {
+    CrashAndResume(fault);
+  }
+}
+
+// About 20 points across the whole run: seeded random steps, the middle of a checkpoint's files (killed, and
+// out of disk space), and the ending.
+TEST_F(CrashTest, RandomCrashesResumeToTheUninterruptedRun) {
+  std::mt19937 rng(20261217);
+  std::vector<std::string> faults = {"kill@write:replay.bin", "fail@write:state.json", "kill@eval:0",
+                                     "kill@write:summary.json"};
+  std::uniform_int_distribution<int> step(1, 199);
+  for (int k = 0; k < 16; ++k) faults.push_back("kill@step:" + std::to_string(step(rng)));
+  for (const std::string& fault : faults) CrashAndResume(fault);
+}
+
+// A run whose last step and checkpoint are done but whose final/ and summary.json are missing.
+fs::path RunWithoutEnding(const std::string& name) {
+  const fs::path dir = Folder(name);
+  const CommandRun crashed = RunAprl("train --out " + dir.string() + kRun, "APRL_FAULT=kill@finish");
+  EXPECT_NE(crashed.exit_code, 0);
+  return dir;
+}
+
+TEST(ResumeTest, EveryCheckpointDamagedIsRefusedAndNothingChanges) {
+  const fs::path dir = RunWithoutEnding("both_damaged");
+  std::vector<fs::path> checkpoints;
+  for (const auto& e : fs::directory_iterator(dir / "checkpoints")) checkpoints.push_back(e.path());
+  ASSERT_EQ(checkpoints.size(), 2u);
+  std::sort(checkpoints.begin(), checkpoints.end());
+  fs::resize_file(checkpoints[0] / "replay.bin", 100);
+  fs::remove(checkpoints[1] / "manifest.json");
+  const auto before = Snapshot(dir);
+
+  const CommandRun run = RunAprl("resume --run " + dir.string());
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_THAT(run.err, HasSubstr(checkpoints[0].string() + ": replay.bin truncated (100 of"));
+  EXPECT_THAT(run.err, HasSubstr(checkpoints[1].string() + ": manifest.json missing"));
+  EXPECT_THAT(run.err, HasSubstr("nothing in the run folder was changed"));
+  EXPECT_THAT(run.err, HasSubstr("--force"));
+  EXPECT_THAT(run.err, Not(HasSubstr("starting the run from its beginning")));
+  EXPECT_EQ(Snapshot(dir), before);
+}
+
+TEST(ResumeTest, ARefusedCheckpointIsMovedAsideNotDeleted) {
+  const fs::path dir = RunWithoutEnding("newest_damaged");
+  const fs::path newest = dir / "checkpoints" / "step_0000000200";
+  const std::string damaged = ReadText(newest / "agent.safetensors").substr(0, 50);
+  WriteText(newest / "agent.safetensors", damaged);
+
+  const CommandRun run = RunAprl("resume --run " + dir.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("refusing checkpoint " + newest.string()));
+  const fs::path refused = dir / "checkpoints" / "refused" / "step_0000000200";
+  EXPECT_EQ(ReadText(refused / "agent.safetensors"), damaged);
+  EXPECT_THAT(ReadText(refused.string() + ".txt"), HasSubstr("agent.safetensors truncated"));
+  // The run went on from step 180 and saved its own step 200.
+  EXPECT_TRUE(fs::exists(newest / "manifest.json"));
+  EXPECT_TRUE(fs::exists(dir / "summary.json"));
+}
+
+TEST(ResumeTest, ASmallerTargetIsRefusedAndNothingChanges) {
+  const fs::path dir = Folder("smaller_target");
+  ASSERT_EQ(RunAprl("train --out " + dir.string() + kRun).exit_code, 0);
+  const auto before = Snapshot(dir);
+  const CommandRun run = RunAprl("resume --run " + dir.string() + " --steps 100");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, HasSubstr("--steps 100 is below the run's train.steps (200)"));
+  EXPECT_EQ(Snapshot(dir), before);
+  EXPECT_THAT(ReadText(dir / "config.toml"), HasSubstr("steps = 200"));
+}
+
+TEST(TrainCommandTest, BadNumbersAndAnEmptyFolderNameAreRefusedWithTheRealBounds) {
+  const CommandRun steps = RunAprl("train --steps 0 --out " + Folder("zero_steps").string());
+  EXPECT_EQ(steps.exit_code, 2);
+  EXPECT_THAT(steps.err, HasSubstr("not in range 1 to 2147483647"));
+  const CommandRun seed = RunAprl("train --seed -3 --out " + Folder("negative_seed").string());
+  EXPECT_EQ(seed.exit_code, 2);
+  EXPECT_THAT(seed.err, HasSubstr("not in range 0 to 2147483647"));
+  const CommandRun resume = RunAprl("resume --run " + Folder("no_run").string() + " --steps -1");
+  EXPECT_EQ(resume.exit_code, 2);
+  EXPECT_THAT(resume.err, HasSubstr("not in range 1 to 2147483647"));
+  for (const CommandRun* run : {&steps, &seed, &resume}) {
+    EXPECT_THAT(run->err, Not(HasSubstr("17976931348623157"))) << "the largest double printed in full";
+  }
+  const CommandRun out = RunAprl("train --out '' --steps 5");
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_THAT(out.err, HasSubstr("--out '': give a folder name"));
+}
+
+}  // namespace
+}  // namespace aprl
