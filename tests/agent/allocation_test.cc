@@ -14,7 +14,7 @@ namespace {
 
 TEST(AllocationTest, UpdateAndSamplingDoNotAllocateAfterWarmUp) {
   AgentSettings settings;  // the paper's sizes: 256-unit layers, batch 256, so Eigen's large-product paths run
-  settings.utd = 4;
+  settings.droq.common.utd = 4;
   settings.threads = 2;
   DroqAgent agent(59, 12, settings, 0);
   ReplayBuffer buffer(2000, 59, 12, 0);

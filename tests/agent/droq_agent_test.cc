@@ -15,12 +15,12 @@ constexpr int kObs = 4, kAct = 2, kBatch = 6;
 
 AgentSettings SmallSettings() {
   AgentSettings s;
-  s.utd = 3;
-  s.batch_size = kBatch;
-  s.actor_hidden = {10, 9};
-  s.critic_hidden = {10, 9};
+  s.droq.common.utd = 3;
+  s.droq.common.batch_size = kBatch;
+  s.droq.common.actor_hidden = {10, 9};
+  s.droq.common.critic_hidden = {10, 9};
   s.dynamics_hidden = {10, 9};
-  s.critic_dropout = 0.1;  // high enough that masks matter in a small batch
+  s.droq.critic_dropout = 0.1;  // high enough that masks matter in a small batch
   s.threads = 1;
   return s;
 }
@@ -228,7 +228,7 @@ TEST(DroqAgentTest, WeightsFileLoadsWeightsAndRefusesOtherSizes) {
   const Eigen::VectorXf obs = RandomMatrix(kObs, 1, 93);
   EXPECT_EQ(a.DeterministicAction(obs), b.DeterministicAction(obs));
   AgentSettings wider = SmallSettings();
-  wider.critic_hidden = {12, 9};
+  wider.droq.common.critic_hidden = {12, 9};
   DroqAgent c(kObs, kAct, wider, 9);
   try {
     LoadAgent(c, path);

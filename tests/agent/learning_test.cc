@@ -25,11 +25,11 @@ double EvaluateReturn(DroqAgent& agent, int episodes, uint64_t seed) {
 
 TEST(LearningTest, SwingsUpThePendulum) {
   AgentSettings s;
-  s.utd = 2;
-  s.batch_size = 128;
-  s.actor_hidden = s.critic_hidden = s.dynamics_hidden = {64, 64};
+  s.droq.common.utd = 2;
+  s.droq.common.batch_size = 128;
+  s.droq.common.actor_hidden = s.droq.common.critic_hidden = s.dynamics_hidden = {64, 64};
   s.target_entropy = -1.0;
-  s.actor_lr = s.critic_lr = s.temperature_lr = 1e-3;
+  s.droq.common.actor_lr = s.droq.common.critic_lr = s.droq.common.temperature_lr = 1e-3;
   s.threads = 1;
   const int kRandomSteps = 1000, kSteps = 9000;
   DroqAgent agent(Pendulum::kObsDim, Pendulum::kActionDim, s, 0);

@@ -232,11 +232,7 @@ TEST(SafetyCriticTest, LearnsWhichActionsLeadToFallsAndPenaltyPushesThemBack) {
   }
 }
 
-AgentSettings ActorSettings() {
-  AgentSettings s;
-  s.actor_hidden = {8, 8};
-  return s;
-}
+ActorSpec ActorSettings() { return ActorSpec{.hidden = {8, 8}}; }
 
 TEST(SafetyCriticTest, UpdateFromAgentBatchTrainsOnTheLastSlices) {
   SafetySettings settings = SmallSettings();

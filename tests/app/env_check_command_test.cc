@@ -48,7 +48,7 @@ TEST(EnvCheckCommandTest, RobotThatCannotStandExitsOne) {
 TEST(EnvCheckCommandTest, UnknownKeyExitsTwoAndNamesClosestKey) {
   const CommandRun run = RunAprl("env-check --json --set agent.utdd=3");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_THAT(run.err, HasSubstr("'agent.utd'"));
+  EXPECT_THAT(run.err, HasSubstr("'droq.utd'"));
 }
 
 TEST(EnvCheckCommandTest, OutOfRangeValueExitsTwoAndNamesRange) {

@@ -18,7 +18,7 @@ using ::testing::HasSubstr;
 
 // Small networks and a short warm-up: a run of a few seconds.
 constexpr char kShortRun[] =
-    " --local-port 0 --host 127.0.0.1 --set agent.utd=2 --set agent.batch_size=32"
+    " --local-port 0 --host 127.0.0.1 --set droq.utd=2 --set droq.batch_size=32"
     " --set agent.replay_capacity=1000 --set train.start_training=60 --set train.log_every=60"
     " --set train.checkpoint_every=60";
 

@@ -57,7 +57,7 @@ TEST(SweepCommandTest, LocalPoolRunsTheGridAndARestartSkipsFinishedRuns) {
     EXPECT_TRUE(fs::exists(dir / "logs" / (std::string(run) + ".log"))) << run;
   }
   EXPECT_EQ(LoadRunConfig(dir / "restricted_s1").run.seed, 1);
-  EXPECT_EQ(LoadRunConfig(dir / "restricted_s1").agent.utd, 2);
+  EXPECT_EQ(LoadRunConfig(dir / "restricted_s1").agent.droq.common.utd, 2);
   const auto sweep = ReadJsonFile(dir / "sweep.json");
   ASSERT_TRUE(sweep);
   for (const auto& run : (*sweep)["runs"]) EXPECT_EQ(run["state"], "finished") << run;

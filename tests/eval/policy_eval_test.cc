@@ -14,8 +14,8 @@ namespace {
 Config SmallConfig(const std::string& mode) {
   Config c;
   c.sim.scene = std::string(APRL_SOURCE_DIR) + "/assets/go1/scene_flat.xml";
-  c.agent.actor_hidden = {16, 16};
-  c.agent.critic_hidden = {16, 16};
+  c.agent.droq.common.actor_hidden = {16, 16};
+  c.agent.droq.common.critic_hidden = {16, 16};
   c.agent.dynamics_hidden = {16, 16};
   c.limits.mode = mode;
   c.eval.episodes = 2;
@@ -32,8 +32,8 @@ Config StandingConfig() {
 }
 
 PolicyEval Evaluate(const Config& config, uint64_t agent_seed = 3) {
-  DroqAgent agent(kObservationDim, kActionDim, config.agent, agent_seed);
-  return EvaluatePolicy(config, agent, "test");
+  const std::unique_ptr<Agent> agent = MakeAgent(kObservationDim, kActionDim, config.agent, agent_seed);
+  return EvaluatePolicy(config, *agent, "test");
 }
 
 TEST(PolicyEvalTest, RunsTheEpisodesAndRepeatsExactly) {

@@ -150,7 +150,7 @@ TEST_F(ReportTest, ConfigDifferencesNameTheMethodsKeys) {
   ASSERT_TRUE(data_->config_differences.count("limits.mode"));
   EXPECT_EQ(data_->config_differences.at("limits.mode").at("no_reg"), "'none'");
   EXPECT_EQ(data_->config_differences.at("limits.adaptive").at("non_adaptive"), "false");
-  EXPECT_FALSE(data_->config_differences.count("agent.utd"));  // the same in all three
+  EXPECT_FALSE(data_->config_differences.count("droq.utd"));  // the same in all three
 }
 
 TEST_F(ReportTest, WritesFiguresWithOneSeriesPerMethodAndTheTables) {

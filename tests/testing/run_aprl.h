@@ -15,8 +15,8 @@ namespace aprl {
 
 // Small layers, utd 2, the 5 ms physics step, short evaluations: seconds per command.
 inline constexpr char kSmallRun[] =
-    " --set agent.utd=2 --set agent.batch_size=32 --set 'agent.actor_hidden=[32,32]'"
-    " --set 'agent.critic_hidden=[32,32]' --set 'agent.dynamics_hidden=[32,32]' --set "
+    " --set droq.utd=2 --set droq.batch_size=32 --set 'droq.actor_hidden=[32,32]'"
+    " --set 'droq.critic_hidden=[32,32]' --set 'agent.dynamics_hidden=[32,32]' --set "
     "agent.replay_capacity=1000"
     " --set sim.physics_dt=0.005 --set train.start_training=40 --set train.checkpoint_every=60"
     " --set train.log_every=20 --set train.eval_seconds=0 --set eval.episodes=2 --set eval.seconds=0.5"

@@ -37,11 +37,11 @@ TEST(ConfigTest, DefaultPresetEqualsBuiltInDefaults) {
 }
 
 TEST(ConfigTest, FileAndOverridesSetValues) {
-  const auto path = WriteFile("a.toml", "[agent]\nutd = 10\nactor_hidden = [64, 32]\n[robot]\nkp = 25\n");
+  const auto path = WriteFile("a.toml", "[droq]\nutd = 10\nactor_hidden = [64, 32]\n[robot]\nkp = 25\n");
   const Config c =
-      LoadConfig(path, {"agent.utd=5", "sim.scene=assets/go1/other.xml", "task.velocity_noise_std=0"});
-  EXPECT_EQ(c.agent.utd, 5);
-  EXPECT_EQ(c.agent.actor_hidden, (std::vector<int>{64, 32}));
+      LoadConfig(path, {"droq.utd=5", "sim.scene=assets/go1/other.xml", "task.velocity_noise_std=0"});
+  EXPECT_EQ(c.agent.droq.common.utd, 5);
+  EXPECT_EQ(c.agent.droq.common.actor_hidden, (std::vector<int>{64, 32}));
   EXPECT_DOUBLE_EQ(c.robot.kp, 25.0);  // an integer is accepted for a number
   EXPECT_EQ(c.sim.scene, "assets/go1/other.xml");
   EXPECT_DOUBLE_EQ(c.task.velocity_noise_std, 0.0);
@@ -51,26 +51,58 @@ TEST(ConfigTest, UnknownKeyNamesClosestKey) {
   const auto path = WriteFile("b.toml", "[agent]\nutdd = 10\n");
   const std::string error = ErrorOf(path);
   EXPECT_THAT(error, HasSubstr("unknown config key 'agent.utdd'"));
-  EXPECT_THAT(error, HasSubstr("did you mean 'agent.utd'"));
+  EXPECT_THAT(error, HasSubstr("did you mean 'droq.utd'"));
   EXPECT_THAT(ErrorOf({}, {"robots.kp=3"}), HasSubstr("did you mean 'robot.kp'"));
   // A right name under the wrong section points to the right section.
   EXPECT_THAT(ErrorOf({}, {"task.kp=3"}), HasSubstr("did you mean 'robot.kp'"));
 }
 
+TEST(ConfigTest, LearnerKeysOfTheOldLayoutMoveToDroqOnlyInAFileOfThatLayout) {
+  // A run folder's config.toml from before the second learner: its [agent] keys were DroQ's.
+  const auto old = WriteFile("old.toml", "[agent]\nutd = 10\ntau = 0.01\nthreads = 1\n");
+  const Config c = LoadConfig(old, {});
+  EXPECT_EQ(c.agent.droq.common.utd, 10);
+  EXPECT_DOUBLE_EQ(c.agent.droq.tau, 0.01);
+  EXPECT_EQ(c.agent.threads, 1);
+  EXPECT_EQ(c.agent.algorithm, "droq");
+  // In a file of the new layout the old keys are refused, naming both learners' keys.
+  const auto mixed = WriteFile("mixed.toml", "[agent]\nalgorithm = 'crossq'\nutd = 3\n");
+  EXPECT_THAT(ErrorOf(mixed), HasSubstr("unknown config key 'agent.utd'; did you mean 'droq.utd' or 'crossq.utd'?"));
+  EXPECT_THAT(ErrorOf({}, {"agent.batch_size=64"}), HasSubstr("'droq.batch_size' or 'crossq.batch_size'"));
+}
+
+TEST(ConfigTest, EachLearnerHasItsOwnDefaultsAndAKeyOfTheOtherLearnerIsRefused) {
+  const Config droq = LoadConfig({}, {});
+  EXPECT_EQ(droq.agent.learner().utd, 20);
+  const Config crossq = LoadConfig({}, {"crossq.utd=2", "agent.algorithm=crossq"});  // in either order
+  EXPECT_EQ(crossq.agent.learner().utd, 2);
+  EXPECT_DOUBLE_EQ(crossq.agent.learner().adam_beta1, 0.5);
+  EXPECT_DOUBLE_EQ(crossq.agent.learner().critic_lr, 1e-3);
+  const std::string other = ErrorOf({}, {"crossq.utd=2"});
+  EXPECT_THAT(other, HasSubstr("--set crossq.utd=2: crossq.utd is a key of the crossq learner, but "
+                               "agent.algorithm is 'droq'"));
+  EXPECT_THAT(other, HasSubstr("--set agent.algorithm=crossq"));
+  EXPECT_THAT(ErrorOf({}, {"agent.algorithm=crossq", "droq.tau=0.1"}), HasSubstr("a key of the droq learner"));
+  const std::string unknown = ErrorOf({}, {"agent.algorithm=sac"});
+  EXPECT_THAT(unknown, HasSubstr("agent.algorithm"));
+  EXPECT_THAT(unknown, HasSubstr("droq"));
+  EXPECT_THAT(unknown, HasSubstr("crossq"));
+}
+
 TEST(ConfigTest, WrongTypeNamesKeyValueAndAllowed) {
-  const std::string error = ErrorOf({}, {"agent.utd=\"many\""});
-  EXPECT_THAT(error, HasSubstr("agent.utd = 'many' has the wrong type"));
+  const std::string error = ErrorOf({}, {"droq.utd=\"many\""});
+  EXPECT_THAT(error, HasSubstr("droq.utd = 'many' has the wrong type"));
   EXPECT_THAT(error, HasSubstr("an integer in [1, 1000]"));
-  EXPECT_THAT(ErrorOf({}, {"agent.utd=2.5"}), HasSubstr("has the wrong type"));
-  EXPECT_THAT(ErrorOf({}, {"agent.critic_layer_norm=1"}), HasSubstr("true or false"));
-  EXPECT_THAT(ErrorOf({}, {"agent.actor_hidden=[64, 1.5]"}), HasSubstr("has the wrong type"));
+  EXPECT_THAT(ErrorOf({}, {"droq.utd=2.5"}), HasSubstr("has the wrong type"));
+  EXPECT_THAT(ErrorOf({}, {"droq.critic_layer_norm=1"}), HasSubstr("true or false"));
+  EXPECT_THAT(ErrorOf({}, {"droq.actor_hidden=[64, 1.5]"}), HasSubstr("has the wrong type"));
 }
 
 TEST(ConfigTest, OutOfRangeNamesRange) {
   const std::string error = ErrorOf({}, {"robot.power_protect_factor=1.5"});
   EXPECT_THAT(error, HasSubstr("robot.power_protect_factor = 1.5 is out of range"));
   EXPECT_THAT(error, HasSubstr("[0.05, 1.0]"));
-  EXPECT_THAT(ErrorOf({}, {"agent.utd=0"}), HasSubstr("out of range"));
+  EXPECT_THAT(ErrorOf({}, {"droq.utd=0"}), HasSubstr("out of range"));
   EXPECT_THAT(ErrorOf({}, {"robot.actuator_torque_limit=[1, 2, -3]"}), HasSubstr("out of range"));
 }
 
@@ -78,7 +110,7 @@ TEST(ConfigTest, FileErrorsNameTheFile) {
   EXPECT_THAT(ErrorOf("/nonexistent/x.toml"), HasSubstr("/nonexistent/x.toml does not exist"));
   const auto bad = WriteFile("c.toml", "[agent\nutd = 3\n");
   EXPECT_THAT(ErrorOf(bad), HasSubstr("c.toml line 1"));
-  EXPECT_THAT(ErrorOf({}, {"agent.utd"}), HasSubstr("expected section.key=value"));
+  EXPECT_THAT(ErrorOf({}, {"droq.utd"}), HasSubstr("expected section.key=value"));
 }
 
 TEST(ConfigTest, CrossKeyChecks) {
@@ -87,10 +119,10 @@ TEST(ConfigTest, CrossKeyChecks) {
 }
 
 TEST(ConfigTest, ResolvedTomlLoadsBackIdentically) {
-  const Config original = LoadConfig({}, {"agent.utd=7", "agent.tau=0.1234567890123", "robot.kd=0.3"});
+  const Config original = LoadConfig({}, {"droq.utd=7", "droq.tau=0.1234567890123", "robot.kd=0.3"});
   const auto path = WriteFile("resolved.toml", ConfigToToml(original));
   EXPECT_EQ(ConfigToToml(LoadConfig(path, {})), ConfigToToml(original));
-  EXPECT_EQ(LoadConfig(path, {}).agent.tau, 0.1234567890123);
+  EXPECT_EQ(LoadConfig(path, {}).agent.droq.tau, 0.1234567890123);
 }
 
 }  // namespace

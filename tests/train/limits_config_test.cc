@@ -51,8 +51,8 @@ TEST(LimitsConfigTest, CrossKeyChecksNameTheKeys) {
   EXPECT_EQ(ErrorOf({"limits.min_restart=0.35"}), "");
   EXPECT_THAT(ErrorOf({"limits.shrink_factor=0"}), HasSubstr("limits.shrink_factor must be above 0"));
   EXPECT_THAT(ErrorOf({"limits.reset_interval=5"}),
-              HasSubstr("limits.reset_interval = 5 is below agent.utd = 20"));
-  EXPECT_EQ(ErrorOf({"limits.reset_interval=5", "agent.utd=5"}), "");
+              HasSubstr("limits.reset_interval = 5 is below droq.utd = 20"));
+  EXPECT_EQ(ErrorOf({"limits.reset_interval=5", "droq.utd=5"}), "");
 }
 
 }  // namespace

@@ -10,11 +10,7 @@
 namespace aprl {
 namespace {
 
-AgentSettings Small() {
-  AgentSettings s;
-  s.actor_hidden = {16, 16};
-  return s;
-}
+ActorSpec Small() { return ActorSpec{.hidden = {16, 16}}; }
 
 bool SameWeights(Actor& a, Actor& b) {
   const ParameterList &pa = a.network().parameters(), &pb = b.network().parameters();

@@ -118,7 +118,7 @@ TEST(RealTimeTrainerTest, HoldsTheControlPeriodForThirtySecondsWhileTheLearnerRu
 
 TEST(RealTimeTrainerTest, ALearnerStallNeverDelaysTheControlThread) {
   Emulator e;
-  const Config config = RunFor(e.emulator, 200, {"agent.utd=2", "agent.batch_size=32"});
+  const Config config = RunFor(e.emulator, 200, {"droq.utd=2", "droq.batch_size=32"});
   const std::filesystem::path dir = FreshDir("real_time_stall");
   const std::atomic<bool> stop{false};
   int64_t stalled_at = -1;
@@ -141,7 +141,7 @@ TEST(RealTimeTrainerTest, ALearnerStallNeverDelaysTheControlThread) {
 
 TEST(RealTimeTrainerTest, AStoppedRunResumesItsLearningStateUnderPacketLoss) {
   Emulator e(/*packet_loss=*/0.1);
-  const Config config = RunFor(e.emulator, 300, {"agent.utd=2", "agent.batch_size=32"});
+  const Config config = RunFor(e.emulator, 300, {"droq.utd=2", "droq.batch_size=32"});
   const std::filesystem::path dir = FreshDir("real_time_resume");
   std::atomic<bool> stop{false};
   Trained first = Train(config, dir, stop, [&stop](RealTimeTrainer& trainer) {
@@ -173,7 +173,7 @@ TEST(RealTimeTrainerTest, AStoppedRunResumesItsLearningStateUnderPacketLoss) {
 
 TEST(RealTimeTrainerTest, TheRemotesPauseHoldsCollectionAndTrainingGoesOnWithoutTheOperator) {
   Emulator e;
-  const Config config = RunFor(e.emulator, 300, {"agent.utd=2", "agent.batch_size=32"});
+  const Config config = RunFor(e.emulator, 300, {"droq.utd=2", "droq.batch_size=32"});
   const std::filesystem::path dir = FreshDir("real_time_pause");
   const std::atomic<bool> stop{false};
   std::thread remote([&e] {

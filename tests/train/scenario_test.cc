@@ -44,10 +44,10 @@ TEST(ScenarioTest, ARunsConfigInAScenarioKeepsTheRunsKeysAndTakesOverridesLast) 
   const auto dir = std::filesystem::path(::testing::TempDir()) / "scenario_run";
   std::filesystem::remove_all(dir);
   Config run;
-  run.agent.utd = 7;
+  run.agent.droq.common.utd = 7;
   CreateRunFolder(dir, run, false);
   const Config c = RunConfigInScenario(dir, "frozen_joint", {"eval.episodes=5"});
-  EXPECT_EQ(c.agent.utd, 7);
+  EXPECT_EQ(c.agent.droq.common.utd, 7);
   EXPECT_EQ(c.sim.scene, "assets/go1/scene_frozen_joint.xml");
   EXPECT_FALSE(c.eval.report_finish_time);
   EXPECT_EQ(c.eval.episodes, 5);

@@ -19,7 +19,7 @@ SweepGrid TwoByTwo() {
   grid.methods = {"aprl", "restricted"};
   grid.seeds = {0, 1};
   grid.steps = 300;
-  grid.overrides = {"agent.utd=2"};
+  grid.overrides = {"droq.utd=2"};
   grid.threads_per_job = 1;
   return grid;
 }
@@ -106,7 +106,7 @@ TEST(SweepTest, TaskCommandTrainsAFreshRunAndResumesAStartedOne) {
   EXPECT_THAT(line, HasSubstr("\"--seed\", \"0\""));
   EXPECT_THAT(line, HasSubstr("\"--set\", \"agent.threads=1\""));
   EXPECT_THAT(line, HasSubstr("\"train.steps=300\""));
-  EXPECT_THAT(line, HasSubstr("\"agent.utd=2\""));
+  EXPECT_THAT(line, HasSubstr("\"droq.utd=2\""));
 
   CreateRunFolder(sweep.RunFolder(2), LoadConfig({}, {}), false);
   EXPECT_THAT(sweep.TaskCommand(2, "/bin/aprl"),

@@ -26,9 +26,9 @@ Config SmallRun(int steps, Config c = LoadConfig({}, {})) {
   c.train.log_every = 50;
   c.train.checkpoint_every = 100;
   c.train.eval_seconds = 0;
-  c.agent.utd = 2;
-  c.agent.batch_size = 32;
-  c.agent.actor_hidden = c.agent.critic_hidden = c.agent.dynamics_hidden = {32, 32};
+  c.agent.droq.common.utd = 2;
+  c.agent.droq.common.batch_size = 32;
+  c.agent.droq.common.actor_hidden = c.agent.droq.common.critic_hidden = c.agent.dynamics_hidden = {32, 32};
   c.agent.replay_capacity = 1000;
   c.sim.physics_dt = 0.005;
   c.limits.growth_steps = 200;

@@ -8,118 +8,115 @@
 namespace aprl {
 namespace {
 
-// The agent's optimizers, in a fixed order.
-std::vector<Adam*> Optimizers(DroqAgent& agent) {
-  std::vector<Adam*> optimizers = {&agent.actor().optimizer()};
-  for (int k = 0; k < agent.critics().size(); ++k) optimizers.push_back(&agent.critics().optimizer(k));
-  optimizers.push_back(&agent.dynamics().optimizer());
-  optimizers.push_back(&agent.temperature().optimizer());
-  return optimizers;
-}
+constexpr char kFormat[] = "aprl-agent-1";
 
-ParameterList Weights(DroqAgent& agent) {
+ParameterList AllTensors(const AgentLayout& layout) {
   ParameterList all;
-  auto add = [&all](const ParameterList& p) { all.insert(all.end(), p.begin(), p.end()); };
-  add(agent.actor().network().parameters());
-  for (int k = 0; k < agent.critics().size(); ++k) {
-    add(agent.critics().critic(k).parameters());
-    add(agent.critics().target(k).parameters());
-  }
-  add(agent.dynamics().network().parameters());
-  all.push_back(&agent.temperature().log_alpha());
+  for (const auto& network : layout.networks) all.insert(all.end(), network.tensors.begin(), network.tensors.end());
   return all;
 }
 
-std::map<std::string, std::string> Shapes(DroqAgent& agent) {
-  auto widths = [](const std::vector<int>& w) {
-    std::string s;
-    for (int x : w) s += (s.empty() ? "" : ",") + std::to_string(x);
-    return s;
-  };
-  const AgentSettings& s = agent.settings();
-  return {{"format", "aprl-agent-1"},
-          {"actor_hidden", widths(s.actor_hidden)},
-          {"critic_hidden", widths(s.critic_hidden)},
-          {"dynamics_hidden", widths(s.dynamics_hidden)},
-          {"num_critics", std::to_string(s.num_critics)}};
+std::map<std::string, std::string> Metadata(const AgentLayout& layout) {
+  std::map<std::string, std::string> metadata = layout.shapes;
+  metadata["format"] = kFormat;
+  return metadata;
 }
 
-// The networks as SaveAgentNetworks writes them: file stem and parameters.
-std::vector<std::pair<std::string, ParameterList>> Networks(DroqAgent& agent) {
-  ParameterList critics, targets;
-  for (int k = 0; k < agent.critics().size(); ++k) {
-    const ParameterList& c = agent.critics().critic(k).parameters();
-    const ParameterList& t = agent.critics().target(k).parameters();
-    critics.insert(critics.end(), c.begin(), c.end());
-    targets.insert(targets.end(), t.begin(), t.end());
+std::string Describe(const std::map<std::string, std::string>& shapes) {
+  std::string text;
+  for (const auto& [key, value] : shapes) {
+    if (key == "algorithm") continue;
+    text += (text.empty() ? "" : ", ") + key + " " + value;
   }
-  return {{"actor", agent.actor().network().parameters()},
-          {"critics", critics},
-          {"target_critics", targets},
-          {"dynamics", agent.dynamics().network().parameters()},
-          {"temperature", {&agent.temperature().log_alpha()}}};
+  return text;
+}
+
+// Refuses a file whose learner or layer sizes are not the agent's, naming both.
+void CheckShapes(const AgentLayout& layout, const std::map<std::string, std::string>& metadata,
+                 const std::string& origin) {
+  std::map<std::string, std::string> found;
+  bool same = true;
+  for (const auto& [key, expected] : layout.shapes) {
+    auto it = metadata.find(key);
+    // Files from before the second learner hold a DroQ agent and say nothing of it.
+    found[key] = it != metadata.end() ? it->second : key == "algorithm" ? "droq" : "(none)";
+    same = same && found[key] == expected;
+  }
+  if (same) return;
+  throw InputError(origin + ": the file holds a " + found["algorithm"] + " agent (" + Describe(found) +
+                   ") but the config asks for a " + layout.shapes.at("algorithm") + " agent (" +
+                   Describe(layout.shapes) + "); load it with the learner and layer sizes it was trained with");
 }
 
 }  // namespace
 
-void SaveAgentNetworks(DroqAgent& agent, const std::filesystem::path& dir) {
+void SaveAgentNetworks(Agent& agent, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
-  for (const auto& [stem, params] : Networks(agent)) {
+  const AgentLayout layout = agent.Layout();
+  for (const auto& network : layout.networks) {
     TensorMap tensors;
-    AddTensors(params, "", tensors);
-    SaveSafetensors(dir / (stem + ".safetensors"), tensors, Shapes(agent));
+    AddTensors(network.tensors, "", tensors);
+    SaveSafetensors(dir / (network.file + ".safetensors"), tensors, Metadata(layout));
   }
 }
 
-void LoadAgentNetworks(DroqAgent& agent, const std::filesystem::path& dir) {
-  for (const auto& [stem, params] : Networks(agent)) {
-    const std::filesystem::path path = dir / (stem + ".safetensors");
-    ReadTensors(LoadSafetensors(path), "", params, path.string());
+void LoadAgentNetworks(Agent& agent, const std::filesystem::path& dir) {
+  const AgentLayout layout = agent.Layout();
+  for (const auto& network : layout.networks) {
+    const std::filesystem::path path = dir / (network.file + ".safetensors");
+    std::map<std::string, std::string> metadata;
+    const TensorMap tensors = LoadSafetensors(path, &metadata);
+    CheckShapes(layout, metadata, path.string());
+    ReadTensors(tensors, "", network.tensors, path.string());
   }
 }
 
-void SaveAgentWeights(DroqAgent& agent, const std::filesystem::path& path) {
+void SaveAgentWeights(Agent& agent, const std::filesystem::path& path) {
+  const AgentLayout layout = agent.Layout();
   TensorMap tensors;
-  AddTensors(Weights(agent), "", tensors);
-  SaveSafetensors(path, tensors, Shapes(agent));
+  AddTensors(AllTensors(layout), "", tensors);
+  SaveSafetensors(path, tensors, Metadata(layout));
 }
 
-void SaveAgentState(DroqAgent& agent, const std::filesystem::path& path) {
+void SaveAgentState(Agent& agent, const std::filesystem::path& path) {
+  const AgentLayout layout = agent.Layout();
   TensorMap tensors;
-  AddTensors(Weights(agent), "", tensors);
-  std::map<std::string, std::string> metadata = Shapes(agent);
-  for (Adam* adam : Optimizers(agent)) {
+  AddTensors(AllTensors(layout), "", tensors);
+  std::map<std::string, std::string> metadata = Metadata(layout);
+  for (Adam* adam : layout.optimizers) {
     const ParameterList& p = adam->parameters();
     AddTensors(p, adam->first_moments(), "adam_m/", tensors);
     AddTensors(p, adam->second_moments(), "adam_v/", tensors);
     metadata["adam_steps/" + p.front()->name] = std::to_string(adam->steps());
   }
-  for (auto& [name, rng] : agent.generators()) metadata["rng/" + name] = RngStateText(rng->state());
+  for (const auto& [name, rng] : layout.generators) metadata["rng/" + name] = RngStateText(rng->state());
+  for (const auto& counter : layout.counters) metadata["count/" + counter.name] = std::to_string(counter.get());
   SaveSafetensors(path, tensors, metadata);
 }
 
-void LoadAgent(DroqAgent& agent, const std::filesystem::path& path) {
+void LoadAgent(Agent& agent, const std::filesystem::path& path) {
   std::map<std::string, std::string> metadata;
   const TensorMap tensors = LoadSafetensors(path, &metadata);
   const std::string origin = path.string();
-  for (const auto& [key, value] : Shapes(agent)) {
-    if (metadata[key] != value) {
-      throw InputError(origin + ": " + key + " is '" + metadata[key] + "' in the file but '" + value +
-                       "' in the config; load it with the layer sizes it was trained with");
-    }
-  }
-  ReadTensors(tensors, "", Weights(agent), origin);
+  const AgentLayout layout = agent.Layout();
+  CheckShapes(layout, metadata, origin);
+  ReadTensors(tensors, "", AllTensors(layout), origin);
   if (!metadata.contains("rng/init")) return;  // weights only
-  for (Adam* adam : Optimizers(agent)) {
+  for (Adam* adam : layout.optimizers) {
     const ParameterList& p = adam->parameters();
     ReadTensors(tensors, "adam_m/", p, adam->first_moments(), origin);
     ReadTensors(tensors, "adam_v/", p, adam->second_moments(), origin);
     adam->set_steps(std::stoll(metadata["adam_steps/" + p.front()->name]));
   }
-  for (auto& [name, rng] : agent.generators()) {
+  for (const auto& [name, rng] : layout.generators) {
     const auto it = metadata.find("rng/" + name);
     if (it == metadata.end()) throw InputError(origin + ": generator state rng/" + name + " is missing");
     rng->set_state(ParseRngState(it->second, origin));
+  }
+  for (const auto& counter : layout.counters) {
+    const auto it = metadata.find("count/" + counter.name);
+    if (it == metadata.end()) throw InputError(origin + ": counter count/" + counter.name + " is missing");
+    counter.set(std::stoll(it->second));
   }
 }
 

@@ -6,9 +6,9 @@
 namespace aprl {
 namespace {
 
-MlpSpec CriticSpec(int obs_dim, int action_dim, const AgentSettings& s) {
+MlpSpec CriticSpec(int obs_dim, int action_dim, const DroqSettings& s) {
   return MlpSpec{.inputs = obs_dim + action_dim,
-                 .hidden = s.critic_hidden,
+                 .hidden = s.common.critic_hidden,
                  .outputs = 1,
                  .dropout = static_cast<float>(s.critic_dropout),
                  .layer_norm = s.critic_layer_norm};
@@ -16,10 +16,10 @@ MlpSpec CriticSpec(int obs_dim, int action_dim, const AgentSettings& s) {
 
 }  // namespace
 
-CriticEnsemble::Member::Member(const MlpSpec& spec, int index, float learning_rate, uint64_t seed)
+CriticEnsemble::Member::Member(const MlpSpec& spec, int index, const AdamSettings& adam_settings, uint64_t seed)
     : critic(spec, "critic" + std::to_string(index)),
       target(spec, "target_critic" + std::to_string(index)),
-      adam(critic.parameters(), AdamSettings{.learning_rate = learning_rate}),
+      adam(critic.parameters(), adam_settings),
       dropout_rng(seed, "critic_dropout" + std::to_string(index)) {}
 
 CriticEnsemble::CriticEnsemble(int obs_dim, int action_dim, const AgentSettings& settings, uint64_t seed)
@@ -27,11 +27,13 @@ CriticEnsemble::CriticEnsemble(int obs_dim, int action_dim, const AgentSettings&
       action_dim_(action_dim),
       threads_(settings.threads),
       discount_(static_cast<float>(settings.discount)),
-      tau_(static_cast<float>(settings.tau)),
-      grad_clip_(static_cast<float>(settings.critic_grad_clip)) {
-  const MlpSpec spec = CriticSpec(obs_dim, action_dim, settings);
+      tau_(static_cast<float>(settings.droq.tau)),
+      grad_clip_(static_cast<float>(settings.droq.critic_grad_clip)) {
+  const MlpSpec spec = CriticSpec(obs_dim, action_dim, settings.droq);
+  const AdamSettings adam{.learning_rate = static_cast<float>(settings.droq.common.critic_lr),
+                          .beta1 = static_cast<float>(settings.droq.common.adam_beta1)};
   for (int k = 0; k < settings.num_critics; ++k) {
-    members_.push_back(std::make_unique<Member>(spec, k, static_cast<float>(settings.critic_lr), seed));
+    members_.push_back(std::make_unique<Member>(spec, k, adam, seed));
     const ParameterList& p = members_.back()->critic.parameters();
     all_parameters_.insert(all_parameters_.end(), p.begin(), p.end());
   }

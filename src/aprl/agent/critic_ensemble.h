@@ -8,21 +8,12 @@
 #include <Eigen/Core>
 
 #include "aprl/agent/agent_settings.h"
+#include "aprl/agent/critic_target.h"
 #include "aprl/core/random.h"
 #include "aprl/nn/adam.h"
 #include "aprl/nn/mlp.h"
 
 namespace aprl {
-
-// What the critic step needs besides (s, a): the bootstrap inputs, with a' ~ π(s') already sampled.
-struct CriticTargetInputs {
-  ConstMatrixRef next_observation;
-  ConstMatrixRef next_action;
-  Eigen::Ref<const Eigen::RowVectorXf> next_log_prob;
-  Eigen::Ref<const Eigen::RowVectorXf> reward;
-  Eigen::Ref<const Eigen::RowVectorXf> mask;
-  float temperature;  // α
-};
 
 class CriticEnsemble {
  public:
@@ -52,7 +43,7 @@ class CriticEnsemble {
 
  private:
   struct Member {
-    Member(const MlpSpec& spec, int index, float learning_rate, uint64_t seed);
+    Member(const MlpSpec& spec, int index, const AdamSettings& adam_settings, uint64_t seed);
     Mlp critic;
     Mlp target;
     Adam adam;

@@ -13,19 +13,20 @@ DroqAgent::DroqAgent(int obs_dim, int action_dim, const AgentSettings& settings,
       init_rng_(seed, "init"),
       actor_rng_(seed, "actor"),
       explore_rng_(seed, "explore"),
-      actor_(obs_dim, action_dim, settings),
+      actor_(obs_dim, action_dim, DroqActorSpec(settings.droq)),
       critics_(obs_dim, action_dim, settings, seed),
       dynamics_(obs_dim, action_dim, settings),
       temperature_(static_cast<float>(settings.init_temperature), static_cast<float>(settings.target_entropy),
-                   static_cast<float>(settings.temperature_lr)),
-      next_samples_(settings.utd),
+                   static_cast<float>(settings.droq.common.temperature_lr),
+                   static_cast<float>(settings.droq.common.adam_beta1)),
+      next_samples_(settings.droq.common.utd),
       slice_workspaces_(settings.threads) {
   Reinitialize();
   // Any thread may sample any slice, so every per-thread workspace is sized now, not on first use inside
   // an update (which would allocate whenever the schedule first gives a thread a slice).
-  const Eigen::MatrixXf zeros = Eigen::MatrixXf::Zero(obs_dim, settings.batch_size);
+  const Eigen::MatrixXf zeros = Eigen::MatrixXf::Zero(obs_dim, batch_size());
   TanhGaussianSample sample;
-  sample.noise = Eigen::MatrixXf::Zero(action_dim, settings.batch_size);
+  sample.noise = Eigen::MatrixXf::Zero(action_dim, batch_size());
   for (MlpWorkspace& ws : slice_workspaces_) actor_.Sample(zeros, ws, sample);
 }
 
@@ -40,7 +41,7 @@ float DroqAgent::SampleNextActionsAndUpdateDynamics(const TransitionBatch& batch
   // The actor does not change during the critic steps, so a' ~ π(s') for all slices is drawn up front:
   // noise serially (one stream, independent of the thread count), the forward passes in parallel. The
   // dynamics step is independent of both and fills a thread's idle time here.
-  const int b = settings_.batch_size, slices = settings_.utd, last = (slices - 1) * b;
+  const int b = batch_size(), slices = utd(), last = (slices - 1) * b;
   for (auto& s : next_samples_) {
     s.noise.resize(action_dim_, b);
     actor_rng_.FillNormal(s.noise.data(), static_cast<int>(s.noise.size()));
@@ -61,7 +62,7 @@ float DroqAgent::SampleNextActionsAndUpdateDynamics(const TransitionBatch& batch
 }
 
 UpdateInfo DroqAgent::Update(const TransitionBatch& batch, const ActionPenalty* penalty) {
-  const int b = settings_.batch_size, slices = settings_.utd;
+  const int b = batch_size(), slices = utd();
   if (batch.size() != b * slices) {
     throw std::invalid_argument("DroqAgent::Update needs utd × batch_size = " + std::to_string(b * slices) +
                                 " transitions, got " + std::to_string(batch.size()));
@@ -84,29 +85,13 @@ UpdateInfo DroqAgent::Update(const TransitionBatch& batch, const ActionPenalty* 
   return info;
 }
 
-float DroqAgent::ActorGradients(const ConstMatrixRef& obs, const Eigen::MatrixXf& noise, const ActionPenalty* penalty,
-                               UpdateInfo& info) {
-  const Eigen::Index b = obs.cols();
-  const float inv_b = 1.0f / static_cast<float>(b);
-  const float alpha = temperature_.value();
-  actor_sample_.noise = noise;
-  actor_.Sample(obs, actor_workspace_, actor_sample_);
-  // L = mean_b [α log π − mean_k Q_k(s, ã) + P(ã)], critics and α frozen.
-  critics_.MeanValueAndActionGradient(obs, actor_sample_.action, -inv_b, q_, d_action_);
-  float penalty_mean = 0;
-  if (penalty != nullptr) {
-    observation_ = obs;
-    penalty->Evaluate(observation_, actor_sample_.action, penalty_, penalty_gradient_);
-    d_action_ += inv_b * penalty_gradient_;
-    penalty_mean = penalty_.mean();
-  }
-  d_log_prob_.setConstant(b, alpha * inv_b);
-  actor_.Gradients(obs, actor_workspace_, actor_sample_, d_action_, d_log_prob_);
-  const float log_prob_mean = actor_sample_.log_prob.mean();
-  info.penalty = penalty_mean;
-  info.entropy = -log_prob_mean;
-  info.actor_loss = alpha * log_prob_mean - q_.mean() + penalty_mean;
-  return info.actor_loss;
+float DroqAgent::ActorGradients(const ConstMatrixRef& obs, const Eigen::MatrixXf& noise,
+                                const ActionPenalty* penalty, UpdateInfo& info) {
+  return actor_loss_.Gradients(
+      actor_, NormMode::kEval, obs, noise, temperature_.value(),
+      [this](const ConstMatrixRef& o, const ConstMatrixRef& a, float scale, Eigen::RowVectorXf& q,
+             Eigen::MatrixXf& d_action) { critics_.MeanValueAndActionGradient(o, a, scale, q, d_action); },
+      penalty, info);
 }
 
 void DroqAgent::UpdateActorAndTemperature(const ConstMatrixRef& obs, const ActionPenalty* penalty,
@@ -114,7 +99,7 @@ void DroqAgent::UpdateActorAndTemperature(const ConstMatrixRef& obs, const Actio
   noise_.resize(action_dim_, obs.cols());
   actor_rng_.FillNormal(noise_.data(), static_cast<int>(noise_.size()));
   ActorGradients(obs, noise_, penalty, info);
-  actor_.Step();
+  actor_.Step(actor_loss_.workspace());
   // The entropy is that of the pre-update actor's samples, as in the released code.
   info.temperature_loss = temperature_.Update(info.entropy);
   info.temperature = temperature_.value();
@@ -128,11 +113,34 @@ Eigen::VectorXf DroqAgent::DeterministicAction(const Eigen::VectorXf& observatio
   return actor_.DeterministicAction(observation, act_workspace_).col(0);
 }
 
-std::vector<std::pair<std::string, Rng*>> DroqAgent::generators() {
-  std::vector<std::pair<std::string, Rng*>> g = {
-      {"init", &init_rng_}, {"actor", &actor_rng_}, {"explore", &explore_rng_}};
-  for (int k = 0; k < critics_.size(); ++k) g.emplace_back("critic_dropout" + std::to_string(k), &critics_.dropout_rng(k));
-  return g;
+AgentLayout DroqAgent::Layout() {
+  AgentLayout layout;
+  ParameterList critics, targets;
+  for (int k = 0; k < critics_.size(); ++k) {
+    const ParameterList& c = critics_.critic(k).parameters();
+    const ParameterList& t = critics_.target(k).parameters();
+    critics.insert(critics.end(), c.begin(), c.end());
+    targets.insert(targets.end(), t.begin(), t.end());
+    layout.optimizers.push_back(&critics_.optimizer(k));
+  }
+  layout.networks = {{"actor", actor_.network().parameters()},
+                     {"critics", critics},
+                     {"target_critics", targets},
+                     {"dynamics", dynamics_.network().parameters()},
+                     {"temperature", {&temperature_.log_alpha()}}};
+  layout.optimizers.insert(layout.optimizers.begin(), &actor_.optimizer());
+  layout.optimizers.push_back(&dynamics_.optimizer());
+  layout.optimizers.push_back(&temperature_.optimizer());
+  layout.generators = {{"init", &init_rng_}, {"actor", &actor_rng_}, {"explore", &explore_rng_}};
+  for (int k = 0; k < critics_.size(); ++k)
+    layout.generators.emplace_back("critic_dropout" + std::to_string(k), &critics_.dropout_rng(k));
+  const LearnerSettings& s = settings_.droq.common;
+  layout.shapes = {{"algorithm", "droq"},
+                   {"actor_hidden", Widths(s.actor_hidden)},
+                   {"critic_hidden", Widths(s.critic_hidden)},
+                   {"dynamics_hidden", Widths(settings_.dynamics_hidden)},
+                   {"num_critics", std::to_string(settings_.num_critics)}};
+  return layout;
 }
 
 }  // namespace aprl

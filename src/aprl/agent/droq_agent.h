@@ -8,6 +8,8 @@
 
 #include "aprl/agent/action_penalty.h"
 #include "aprl/agent/actor.h"
+#include "aprl/agent/actor_loss.h"
+#include "aprl/agent/agent.h"
 #include "aprl/agent/agent_settings.h"
 #include "aprl/agent/critic_ensemble.h"
 #include "aprl/agent/dynamics_model.h"
@@ -16,46 +18,38 @@
 
 namespace aprl {
 
-// Losses and statistics of one Update, for the metrics.
-struct UpdateInfo {
-  float critic_loss = 0;      // mean over the utd critic steps
-  float q_mean = 0;           // mean Q(s, a) of the last critic step
-  float critic_gradient_norm = 0;  // global norm before clipping, last critic step
-  float actor_loss = 0;       // mean of α log π − mean_k Q_k + P
-  float penalty = 0;          // mean P of the actor's samples
-  float entropy = 0;          // −mean log π of the actor's samples
-  float temperature = 0;      // α after the step
-  float temperature_loss = 0;
-  float dynamics_loss = 0;    // before the step
-};
-
-class DroqAgent {
+class DroqAgent : public Agent {
  public:
+  // The learner of settings.droq with the shared settings of `settings`.
   DroqAgent(int obs_dim, int action_dim, const AgentSettings& settings, uint64_t seed);
 
   // `batch` holds utd × batch_size transitions; slice k (columns [k B, (k + 1) B)) feeds critic step k,
   // the last slice also the actor, temperature and dynamics steps. `penalty` may be null.
-  UpdateInfo Update(const TransitionBatch& batch, const ActionPenalty* penalty);
-  // A sampled action for one observation (exploration), from the agent's own generator.
-  Eigen::VectorXf SampleAction(const Eigen::VectorXf& observation);
-  // tanh(μ(s)) for one observation (evaluation).
-  Eigen::VectorXf DeterministicAction(const Eigen::VectorXf& observation);
+  UpdateInfo Update(const TransitionBatch& batch, const ActionPenalty* penalty) override;
+  Eigen::VectorXf SampleAction(const Eigen::VectorXf& observation) override;
+  Eigen::VectorXf DeterministicAction(const Eigen::VectorXf& observation) override;
   // The paper's reset: fresh actor, critics, targets, dynamics model, optimizers and temperature.
-  void Reinitialize();
+  void Reinitialize() override;
+  // actor, critics, target_critics, dynamics, temperature.
+  AgentLayout Layout() override;
 
   // The actor loss on obs with the given policy noise (action_dim × n) and its gradients in the actor's
   // parameters, no step; fills info's actor_loss, penalty and entropy. Public for gradient checks.
   float ActorGradients(const ConstMatrixRef& obs, const Eigen::MatrixXf& noise, const ActionPenalty* penalty,
                        UpdateInfo& info);
 
-  int samples_per_update() const { return settings_.utd * settings_.batch_size; }
+  int samples_per_update() const override { return utd() * batch_size(); }
+  int batch_size() const override { return settings_.droq.common.batch_size; }
+  int utd() const override { return settings_.droq.common.utd; }
+  float CriticUpdate(const ConstMatrixRef& observation, const ConstMatrixRef& action,
+                     const CriticTargetInputs& target) override {
+    return critics_.Update(observation, action, target);
+  }
   const AgentSettings& settings() const { return settings_; }
-  Actor& actor() { return actor_; }
+  Actor& actor() override { return actor_; }
   CriticEnsemble& critics() { return critics_; }
-  DynamicsModel& dynamics() { return dynamics_; }
+  DynamicsModel& dynamics() override { return dynamics_; }
   Temperature& temperature() { return temperature_; }
-  // Every generator the agent owns, by name (for checkpoints).
-  std::vector<std::pair<std::string, Rng*>> generators();
 
  private:
   // Draws a' ~ π(s') for every critic slice and runs the dynamics step; returns the dynamics loss.
@@ -74,10 +68,10 @@ class DroqAgent {
   // Workspaces, allocated on first use.
   std::vector<TanhGaussianSample> next_samples_;  // one per critic slice
   std::vector<MlpWorkspace> slice_workspaces_;    // one per thread
-  MlpWorkspace actor_workspace_, act_workspace_;
-  TanhGaussianSample actor_sample_, act_sample_;
-  Eigen::RowVectorXf q_, penalty_, d_log_prob_;
-  Eigen::MatrixXf d_action_, penalty_gradient_, noise_, observation_;
+  ActorLoss actor_loss_;
+  MlpWorkspace act_workspace_;
+  TanhGaussianSample act_sample_;
+  Eigen::MatrixXf noise_;
 };
 
 }  // namespace aprl

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "aprl/agent/agent.h"
 #include "aprl/core/error.h"
 #include "aprl/nn/parameter_io.h"
 
@@ -21,12 +22,6 @@ float Sigmoid(float z) { return 1.0f / (1.0f + std::exp(-z)); }
 
 // log(1 + e^z) without overflow for large z or loss of digits for very negative z.
 double Softplus(double z) { return std::max(z, 0.0) + std::log1p(std::exp(-std::abs(z))); }
-
-std::string Widths(const std::vector<int>& w) {
-  std::string s;
-  for (int x : w) s += (s.empty() ? "" : ",") + std::to_string(x);
-  return s;
-}
 
 ParameterList Weights(SafetyCritic& critic) {
   ParameterList all = critic.network().parameters();
@@ -138,7 +133,7 @@ float SafetyCritic::UpdateFromAgentBatch(const TransitionBatch& batch, int batch
     throw std::invalid_argument("SafetyCritic::UpdateFromAgentBatch: " + std::to_string(updates) +
                                 " updates on a batch of " + std::to_string(batch.size()) +
                                 " transitions in slices of " + std::to_string(batch_size) +
-                                "; safety.updates_per_step must be at most agent.utd");
+                                "; safety.updates_per_step must be at most the learner's utd");
   }
   double loss = 0;
   for (int k = slices - updates; k < slices; ++k) {

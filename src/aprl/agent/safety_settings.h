@@ -19,7 +19,7 @@ struct SafetySettings {
   double lr = 3e-4;                      // Adam learning rate
   double tau = 0.005;                    // Polyak factor of the target network, per update
   int updates_per_step = 1;              // updates per environment step, on the last slices of the agent's
-                                         // batch (1 = the actor's slice; up to agent.utd)
+                                         // batch (1 = the actor's slice; up to the learner's utd)
 };
 
 }  // namespace aprl

@@ -4,11 +4,11 @@
 
 namespace aprl {
 
-Temperature::Temperature(float initial, float target_entropy, float learning_rate)
+Temperature::Temperature(float initial, float target_entropy, float learning_rate, float adam_beta1)
     : initial_(initial),
       target_entropy_(target_entropy),
       log_alpha_("log_alpha", 1, 1),
-      adam_({&log_alpha_}, AdamSettings{.learning_rate = learning_rate}) {
+      adam_({&log_alpha_}, AdamSettings{.learning_rate = learning_rate, .beta1 = adam_beta1}) {
   Reinitialize();
 }
 

@@ -9,7 +9,7 @@ namespace aprl {
 
 class Temperature {
  public:
-  Temperature(float initial, float target_entropy, float learning_rate);
+  Temperature(float initial, float target_entropy, float learning_rate, float adam_beta1 = 0.9f);
 
   // log α ← log(initial); optimizer reset.
   void Reinitialize();

@@ -1,4 +1,4 @@
-// `aprl bench`: the learner's update throughput (1 and 2 threads) side by side with a plain PyTorch twin.
+// `aprl bench`: each learner's update throughput (1 and 2 threads) side by side with its plain PyTorch twin.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -19,6 +19,7 @@ struct BenchOptions {
   int repetitions = 40;
   bool json = false;
   bool no_torch = false;
+  std::vector<std::string> algorithms;
 };
 
 nlohmann::json ToJson(const TimingSummary& t) {
@@ -26,7 +27,7 @@ nlohmann::json ToJson(const TimingSummary& t) {
           {"min_ms", t.min_ms},       {"max_ms", t.max_ms}, {"samples", t.samples}};
 }
 
-nlohmann::json ResultJson(const UpdateBenchmarkResult& r) {
+nlohmann::json LearnerJson(const LearnerBenchmark& r) {
   nlohmann::json j;
   const ThreadTiming* best = nullptr;
   for (const auto& t : r.ours) {
@@ -34,10 +35,12 @@ nlohmann::json ResultJson(const UpdateBenchmarkResult& r) {
                                                   {"critic_update", ToJson(t.critic_update)}};
     if (t.threads == r.best_threads) best = &t;
   }
+  j["algorithm"] = r.algorithm;
   j["threads"] = r.best_threads;
   j["env_step_ms_median"] = best->env_step.median_ms;
   j["critic_update_ms_median"] = best->critic_update.median_ms;
   j["env_step_gflop"] = r.env_step_gflop;
+  j["critic_update_gflop"] = r.critic_update_gflop;
   j["gflops_achieved"] = r.env_step_gflop / (best->env_step.median_ms * 1e-3);
   if (r.torch_env_step) {
     j["torch_env_step_ms_median"] = r.torch_env_step->median_ms;
@@ -53,8 +56,15 @@ nlohmann::json ResultJson(const UpdateBenchmarkResult& r) {
   return j;
 }
 
-void PrintTable(const UpdateBenchmarkResult& r) {
-  std::printf("one environment step of updates = %.2f GFLOP of matrix products\n", r.env_step_gflop);
+nlohmann::json ResultJson(const UpdateBenchmarkResult& result) {
+  nlohmann::json learners = nlohmann::json::array();
+  for (const LearnerBenchmark& r : result.learners) learners.push_back(LearnerJson(r));
+  return {{"learners", learners}};
+}
+
+void PrintLearner(const LearnerBenchmark& r) {
+  std::printf("%s: one environment step of updates = %.3f GFLOP of matrix products\n", r.algorithm.c_str(),
+              r.env_step_gflop);
   std::printf("%-22s %14s %14s %18s\n", "", "env step (ms)", "p10-p90", "critic update (ms)");
   for (const auto& t : r.ours) {
     std::printf("aprl, %d thread%s %*s %14.2f %6.1f-%-7.1f %18.3f\n", t.threads, t.threads == 1 ? "" : "s",
@@ -68,7 +78,7 @@ void PrintTable(const UpdateBenchmarkResult& r) {
   } else if (!r.torch_error.empty()) {
     std::printf("PyTorch twin: %s\n", r.torch_error.c_str());
   }
-  const nlohmann::json j = ResultJson(r);
+  const nlohmann::json j = LearnerJson(r);
   std::printf("best: %d threads, %.1f GFLOP/s", r.best_threads, j["gflops_achieved"].get<double>());
   if (r.torch_env_step) std::printf(", %.1fx faster than PyTorch", j["speedup_vs_torch"].get<double>());
   std::printf("\n");
@@ -85,20 +95,26 @@ void AddBenchCommand(CLI::App& app) {
   command->add_option("--repetitions", options->repetitions, "timed repetitions per measurement (>= 4)")
       ->check(CLI::Range(4, 100000));
   command->add_flag("--json", options->json, "print one JSON object");
-  command->add_flag("--no-torch", options->no_torch, "skip the PyTorch twin");
+  command->add_flag("--no-torch", options->no_torch, "skip the PyTorch twins");
+  command->add_option("--algorithms", options->algorithms, "learners to time (default droq crossq)")
+      ->check(CLI::IsMember(kAlgorithms));
   command->callback([options] {
     const Config config = LoadConfig(options->config);
     UpdateBenchmarkSettings settings;
     if (!options->threads.empty()) settings.threads = options->threads;
     settings.repetitions = options->repetitions;
     settings.torch = !options->no_torch;
-    settings.torch_script = ResolveDataPath("bench/compare/droq_torch.py");
+    settings.torch_folder = ResolveDataPath("bench/compare");
+    if (!options->algorithms.empty()) settings.algorithms = options->algorithms;
     const UpdateBenchmarkResult result =
         RunUpdateBenchmark(config.agent, settings, [](const std::string& line) { std::cerr << line << "\n"; });
     if (options->json) {
       std::cout << ResultJson(result).dump(2) << "\n";
-    } else {
-      PrintTable(result);
+      return;
+    }
+    for (size_t i = 0; i < result.learners.size(); ++i) {
+      if (i > 0) std::printf("\n");
+      PrintLearner(result.learners[i]);
     }
   });
 }

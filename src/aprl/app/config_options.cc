@@ -26,7 +26,7 @@ CLI::Validator Positive() { return RealAbove(0.0, false, "NUMBER > 0"); }
 
 void AddConfigOptions(CLI::App* command, ConfigOptions* options) {
   command->add_option("--config", options->path, "TOML config file (default: configs/aprl.toml)");
-  command->add_option("--set", options->overrides, "override one key, e.g. --set agent.utd=10 (repeatable)")
+  command->add_option("--set", options->overrides, "override one key, e.g. --set droq.utd=10 (repeatable)")
       ->take_all();
   command->add_option("--scenario", options->scenario, "scenario: flat, ramp, mattress, grass, frozen_joint");
 }

@@ -36,7 +36,7 @@ void AddEvalCommand(CLI::App& app) {
     Config config = RunConfigInScenario(o->run, o->scenario);
     if (o->episodes > 0) config.eval.episodes = o->episodes;
     if (o->seconds > 0) config.eval.set_window(o->seconds);
-    const std::unique_ptr<DroqAgent> agent = LoadTrainedAgent(o->run, config);
+    const std::unique_ptr<Agent> agent = LoadTrainedAgent(o->run, config);
     const PolicyEval eval = EvaluatePolicy(config, *agent, o->scenario);
     WriteEvalResult(o->run, o->scenario, ToJson(eval));
     std::cout << (o->json ? ToJson(eval).dump(2) + "\n" : Table(eval));

@@ -61,7 +61,7 @@ void AddFinetuneCommand(CLI::App& app) {
   command->add_option("--steps", o->steps, "environment steps of fine-tuning (default 3000)")
       ->check(IntAtLeast(1));
   command->add_option("--out", o->out, "new run folder (default <run>_ft_<scenario>)");
-  command->add_option("--set", o->overrides, "override one key of the run's config, e.g. --set agent.utd=10")
+  command->add_option("--set", o->overrides, "override one key of the run's config, e.g. --set droq.utd=10")
       ->take_all();
   command->add_flag("--force", o->force, "replace a run already in --out");
   command->callback([o] {
@@ -82,7 +82,7 @@ void AddFinetuneCommand(CLI::App& app) {
     WriteEvalResult(out, o->scenario + "_before", ToJson(before));
     std::cout << "before fine-tuning (step " << start << ")\n" << Table(before) << std::flush;
     Log("fine-tuning " + std::to_string(o->steps) + " steps in " + o->scenario + " into " + out.string());
-    trainer.set_evaluation([&](DroqAgent& agent) {
+    trainer.set_evaluation([&](Agent& agent) {
       const PolicyEval after = EvaluatePolicy(config, agent, o->scenario);
       WriteEvalResult(out, o->scenario, ToJson(after));
       std::cout << "after fine-tuning (step " << trainer.step() << ")\n" << Table(after);

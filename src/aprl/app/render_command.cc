@@ -33,7 +33,7 @@ void AddRenderCommand(CLI::App& app) {
   command->add_option("--fps", o->video.fps, "frames per second (default 30)")->check(CLI::Range(1, 240));
   command->callback([o] {
     const Config config = RunConfigInScenario(o->run, o->scenario);
-    const std::unique_ptr<DroqAgent> agent = LoadTrainedAgent(o->run, config);
+    const std::unique_ptr<Agent> agent = LoadTrainedAgent(o->run, config);
     const int64_t frames = RecordPolicyVideo(config, *agent, o->video, o->out);
     std::cout << "wrote " << o->out << ": " << frames << " frames, " << o->video.width << "x"
               << o->video.height << " at " << o->video.fps << " fps\n";

@@ -141,7 +141,7 @@ void AddSweepCommand(CLI::App& app) {
   command->add_option("--steps", o->steps, "environment steps of every run (default: the preset's)")
       ->check(IntAtLeast(1));
   command->add_option("--set", o->overrides,
-                      "override one key in every run, e.g. --set agent.utd=10 (repeatable)");
+                      "override one key in every run, e.g. --set droq.utd=10 (repeatable)");
   command->add_option("--out", o->out, "sweep folder, e.g. sweeps/NAME (alone: continue the sweep there)");
   command->add_option("--jobs", o->jobs, "runs at the same time (default: cores / threads per job)")
       ->check(IntAtLeast(1));

@@ -39,7 +39,7 @@ void TrainToEnd(const Config& config, const std::filesystem::path& run_dir, Trai
   InstallVideoClips(config, run_dir, trainer);
   if (config.train.eval_seconds > 0) {
     // the protocol in the run's own scene, with the velocity window of train.eval_seconds
-    trainer.set_evaluation([config](DroqAgent& agent) {
+    trainer.set_evaluation([config](Agent& agent) {
       Config eval_config = config;
       eval_config.eval.set_window(config.train.eval_seconds);
       const PolicyEval eval = EvaluatePolicy(eval_config, agent, "training scene");

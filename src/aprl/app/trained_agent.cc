@@ -10,9 +10,9 @@
 
 namespace aprl {
 
-std::unique_ptr<DroqAgent> LoadTrainedAgent(const std::filesystem::path& run, const Config& config) {
-  auto agent = std::make_unique<DroqAgent>(kObservationDim, kActionDim, config.agent,
-                                           static_cast<uint64_t>(config.run.seed));
+std::unique_ptr<Agent> LoadTrainedAgent(const std::filesystem::path& run, const Config& config) {
+  std::unique_ptr<Agent> agent =
+      MakeAgent(kObservationDim, kActionDim, config.agent, static_cast<uint64_t>(config.run.seed));
   if (std::filesystem::exists(run / kFinalFolder / "actor.safetensors")) {
     LoadAgentNetworks(*agent, run / kFinalFolder);
     return agent;

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/agent.h"
 #include "aprl/limits/action_limits.h"
 #include "aprl/robot/mujoco_go1.h"
 #include "aprl/task/go1_walk_task.h"
@@ -19,7 +19,7 @@ struct EvalEnvironment {
   EvalEnvironment& operator=(const EvalEnvironment&) = delete;
 
   // One control step with the agent's deterministic action, executed inside the method's action space.
-  StepResult Step(DroqAgent& agent, const Eigen::VectorXf& observation) {
+  StepResult Step(Agent& agent, const Eigen::VectorXf& observation) {
     return task.Step(limits.Executed(agent.DeterministicAction(observation)));
   }
 

@@ -24,7 +24,7 @@ MeanStd Stats(const std::vector<EpisodeEval>& episodes,
   return s;
 }
 
-EpisodeEval RunEpisode(const Config& config, DroqAgent& agent, uint64_t seed) {
+EpisodeEval RunEpisode(const Config& config, Agent& agent, uint64_t seed) {
   const EvalSettings& settings = config.eval;
   EvalEnvironment env(config, seed);
   MujocoGo1& robot = env.robot;
@@ -78,7 +78,7 @@ MeanStd PolicyEval::falls() const {
   return Stats(episodes, [](const EpisodeEval& e) { return static_cast<double>(e.falls); });
 }
 
-PolicyEval EvaluatePolicy(const Config& config, DroqAgent& agent, const std::string& scenario) {
+PolicyEval EvaluatePolicy(const Config& config, Agent& agent, const std::string& scenario) {
   PolicyEval eval;
   eval.scenario = scenario;
   eval.settings = config.eval;

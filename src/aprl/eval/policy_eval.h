@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/agent.h"
 #include "aprl/train/config.h"
 
 namespace aprl {
@@ -43,7 +43,7 @@ struct PolicyEval {
 
 // Runs the protocol with the robot, task and action space of `config` and the settings config.eval.
 // Episode k draws pushes and observation noise from eval.seed + k, so every policy meets the same ones.
-PolicyEval EvaluatePolicy(const Config& config, DroqAgent& agent, const std::string& scenario);
+PolicyEval EvaluatePolicy(const Config& config, Agent& agent, const std::string& scenario);
 
 // One object: scenario, settings, per-episode values and the mean/std of forward_velocity_mps,
 // finish_time_s (null where the scenario reports velocity only) and falls.

@@ -7,7 +7,7 @@
 
 namespace aprl {
 
-int64_t RecordPolicyVideo(const Config& config, DroqAgent& agent, const VideoSettings& video,
+int64_t RecordPolicyVideo(const Config& config, Agent& agent, const VideoSettings& video,
                           const std::filesystem::path& path) {
   EvalEnvironment env(config, static_cast<uint64_t>(config.eval.seed));
   MujocoGo1& robot = env.robot;

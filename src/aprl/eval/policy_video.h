@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/agent.h"
 #include "aprl/robot/offscreen_renderer.h"
 #include "aprl/train/config.h"
 
@@ -21,7 +21,7 @@ struct VideoSettings {
 
 // Writes the video to `path` and returns its frame count (seconds × fps). A fall restarts the robot at
 // the start, as evaluation episodes do; pushes and noise come from eval.seed.
-int64_t RecordPolicyVideo(const Config& config, DroqAgent& agent, const VideoSettings& video,
+int64_t RecordPolicyVideo(const Config& config, Agent& agent, const VideoSettings& video,
                           const std::filesystem::path& path);
 
 }  // namespace aprl

@@ -1,5 +1,6 @@
 #include "aprl/train/config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -77,25 +78,47 @@ void AddRewardKeys(ConfigSchema& s, RewardSettings& c) {
 }
 
 void AddAgentKeys(ConfigSchema& s, AgentSettings& c) {
-  s.AddInt("agent.utd", &c.utd, 1, 1000, "critic updates per environment step");
-  s.AddInt("agent.batch_size", &c.batch_size, 1, 65536, "transitions per gradient step");
-  s.AddIntList("agent.actor_hidden", &c.actor_hidden, 1, 4096, "actor layer widths");
+  s.AddString("agent.algorithm", &c.algorithm, kAlgorithms,
+              "the learner: droq (the paper's DroQ-style SAC) or crossq; its keys are in [droq] or [crossq]");
   s.AddInt("agent.num_critics", &c.num_critics, 1, 16, "critics in the ensemble");
-  s.AddIntList("agent.critic_hidden", &c.critic_hidden, 1, 4096, "critic layer widths");
   s.AddIntList("agent.dynamics_hidden", &c.dynamics_hidden, 1, 4096, "dynamics model layer widths");
-  s.AddDouble("agent.actor_lr", &c.actor_lr, 0.0, 1.0, "actor learning rate");
-  s.AddDouble("agent.critic_lr", &c.critic_lr, 0.0, 1.0, "critic learning rate");
-  s.AddDouble("agent.temperature_lr", &c.temperature_lr, 0.0, 1.0, "temperature learning rate");
   s.AddDouble("agent.dynamics_lr", &c.dynamics_lr, 0.0, 1.0, "dynamics model learning rate");
   s.AddDouble("agent.discount", &c.discount, 0.0, 1.0, "discount factor γ");
-  s.AddDouble("agent.tau", &c.tau, 0.0, 1.0, "Polyak factor of the target critics");
   s.AddDouble("agent.init_temperature", &c.init_temperature, 1e-8, 100.0, "initial temperature α");
   s.AddDouble("agent.target_entropy", &c.target_entropy, -1000.0, 1000.0, "target policy entropy");
-  s.AddDouble("agent.critic_dropout", &c.critic_dropout, 0.0, 0.9, "critic dropout rate");
-  s.AddBool("agent.critic_layer_norm", &c.critic_layer_norm, "LayerNorm in the critics");
-  s.AddDouble("agent.critic_grad_clip", &c.critic_grad_clip, 0.0, kInf, "critic global-norm clip; 0 = none");
   s.AddInt("agent.replay_capacity", &c.replay_capacity, 1, 100000000, "replay buffer capacity, transitions");
   s.AddInt("agent.threads", &c.threads, 1, 256, "worker threads of the learner");
+}
+
+// The keys both learners have, each in its own section.
+void AddLearnerKeys(ConfigSchema& s, const std::string& section, LearnerSettings& c) {
+  s.AddInt(section + ".utd", &c.utd, 1, 1000, "critic updates per environment step");
+  s.AddInt(section + ".batch_size", &c.batch_size, 1, 65536, "transitions per gradient step");
+  s.AddIntList(section + ".actor_hidden", &c.actor_hidden, 1, 4096, "actor layer widths");
+  s.AddIntList(section + ".critic_hidden", &c.critic_hidden, 1, 4096, "critic layer widths");
+  s.AddDouble(section + ".actor_lr", &c.actor_lr, 0.0, 1.0, "actor learning rate");
+  s.AddDouble(section + ".critic_lr", &c.critic_lr, 0.0, 1.0, "critic learning rate");
+  s.AddDouble(section + ".temperature_lr", &c.temperature_lr, 0.0, 1.0, "temperature learning rate");
+  s.AddDouble(section + ".adam_beta1", &c.adam_beta1, 0.0, 0.9999,
+              "Adam β1 of the actor, critics and temperature");
+}
+
+void AddDroqKeys(ConfigSchema& s, DroqSettings& c) {
+  AddLearnerKeys(s, "droq", c.common);
+  s.AddDouble("droq.tau", &c.tau, 0.0, 1.0, "Polyak factor of the target critics");
+  s.AddDouble("droq.critic_dropout", &c.critic_dropout, 0.0, 0.9, "critic dropout rate");
+  s.AddBool("droq.critic_layer_norm", &c.critic_layer_norm, "LayerNorm in the critics");
+  s.AddDouble("droq.critic_grad_clip", &c.critic_grad_clip, 0.0, kInf, "critic global-norm clip; 0 = none");
+}
+
+void AddCrossqKeys(ConfigSchema& s, CrossqSettings& c) {
+  AddLearnerKeys(s, "crossq", c.common);
+  s.AddInt("crossq.policy_delay", &c.policy_delay, 1, 1000, "critic steps per actor and temperature step");
+  s.AddBool("crossq.actor_batch_renorm", &c.actor_batch_renorm, "batch renormalisation in the actor too");
+  s.AddInt("crossq.renorm_warmup", &c.renorm_warmup, 0, std::numeric_limits<int>::max(),
+           "statistics updates of plain batch normalisation before renormalising");
+  s.AddDouble("crossq.renorm_momentum", &c.renorm_momentum, 0.0, 0.99999,
+              "momentum of the running normalisation statistics");
 }
 
 void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
@@ -130,7 +153,7 @@ void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
                     "box mode: rad around the nominal pose of hip, thigh, calf");
 }
 
-// Relations between limits keys (and with agent.utd); each message names the keys and the way out.
+// Relations between limits keys (and with the learner's utd); each message names the keys and the way out.
 void ValidateLimits(const Config& config) {
   const LimitsSettings& l = config.limits;
   if (!(l.start > 0.0)) {
@@ -152,9 +175,10 @@ void ValidateLimits(const Config& config) {
   if (!(l.shrink_factor > 0.0)) {
     throw InputError("limits.shrink_factor must be above 0 (default 0.9): growth restarts from it × A");
   }
-  if (l.reset_interval > 0 && l.reset_interval < config.agent.utd) {
-    throw InputError("limits.reset_interval = " + std::to_string(l.reset_interval) +
-                     " is below agent.utd = " + std::to_string(config.agent.utd) +
+  const int utd = config.agent.learner().utd;
+  if (l.reset_interval > 0 && l.reset_interval < utd) {
+    throw InputError("limits.reset_interval = " + std::to_string(l.reset_interval) + " is below " +
+                     config.agent.algorithm + ".utd = " + std::to_string(utd) +
                      ": the networks would be re-initialised every step; raise it, or 0 turns resets off");
   }
 }
@@ -167,7 +191,7 @@ void AddSafetyKeys(ConfigSchema& s, SafetySettings& c) {
   s.AddDouble("safety.lr", &c.lr, 0.0, 1.0, "safety critic learning rate");
   s.AddDouble("safety.tau", &c.tau, 0.0, 1.0, "Polyak factor of the target safety critic");
   s.AddInt("safety.updates_per_step", &c.updates_per_step, 1, 1000,
-           "safety critic updates per environment step (at most agent.utd)");
+           "safety critic updates per environment step (at most the learner's utd)");
 }
 
 void AddTrainKeys(ConfigSchema& s, TrainSettings& c) {
@@ -227,6 +251,39 @@ void AddRealKeys(ConfigSchema& s, RealSettings& c) {
               "--auto-reset: wait this long for the robot to stand, s");
 }
 
+// The DroQ keys that lived in [agent] before the learners had sections of their own.
+constexpr const char* kMovedDroqKeys[] = {"utd",       "batch_size",     "actor_hidden", "critic_hidden",
+                                          "actor_lr",  "critic_lr",      "temperature_lr", "tau",
+                                          "critic_dropout", "critic_layer_norm", "critic_grad_clip"};
+
+// A file written before the second learner (a run folder's config.toml, a user's preset) has DroQ's keys in
+// [agent] and no [droq], [crossq] or agent.algorithm: they mean DroQ's, so they move to [droq]. In a file of
+// the new layout they stay and are refused as unknown keys.
+void UpgradeLearnerKeys(toml::table& document) {
+  toml::table* agent = document["agent"].as_table();
+  if (agent == nullptr || agent->contains("algorithm") || document.contains("droq") ||
+      document.contains("crossq"))
+    return;
+  toml::table droq;
+  for (const char* key : kMovedDroqKeys) {
+    if (toml::node* node = agent->get(key)) {
+      droq.insert(key, *node);
+      agent->erase(key);
+    }
+  }
+  if (!droq.empty()) document.insert("droq", std::move(droq));
+}
+
+// A --set of one learner's key while the other learner is chosen would change nothing: refused.
+void CheckLearnerOverride(const std::string& item, const std::string& key, const std::string& algorithm) {
+  const std::string section = key.substr(0, key.find('.'));
+  if (std::find(kAlgorithms.begin(), kAlgorithms.end(), section) == kAlgorithms.end() || section == algorithm)
+    return;
+  throw InputError("--set " + item + ": " + key + " is a key of the " + section +
+                   " learner, but agent.algorithm is '" + algorithm + "'; add --set agent.algorithm=" + section +
+                   " to use " + section + ", or set " + algorithm + key.substr(section.size()));
+}
+
 }  // namespace
 
 ConfigSchema BuildSchema(Config& config) {
@@ -237,6 +294,8 @@ ConfigSchema BuildSchema(Config& config) {
   AddTaskKeys(schema, config.task);
   AddRewardKeys(schema, config.reward);
   AddAgentKeys(schema, config.agent);
+  AddDroqKeys(schema, config.agent.droq);
+  AddCrossqKeys(schema, config.agent.crossq);
   AddLimitsKeys(schema, config.limits);
   AddSafetyKeys(schema, config.safety);
   AddTrainKeys(schema, config.train);
@@ -258,6 +317,7 @@ void ApplyConfigFile(const std::filesystem::path& path, Config& config) {
     throw InputError("config file " + path.string() + " line " + std::to_string(e.source().begin.line) +
                      ": " + std::string(e.description()));
   }
+  UpgradeLearnerKeys(document);
   BuildSchema(config).Apply(document, path.string());
 }
 
@@ -273,7 +333,7 @@ Config LoadConfigLayers(const std::vector<std::filesystem::path>& files,
   for (const std::string& item : overrides) {
     const size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0) {
-      throw InputError("--set " + item + ": expected section.key=value, for example --set agent.utd=10");
+      throw InputError("--set " + item + ": expected section.key=value, for example --set droq.utd=10");
     }
     const std::string key = item.substr(0, eq);
     const std::string text = item.substr(eq + 1);
@@ -286,6 +346,8 @@ Config LoadConfigLayers(const std::vector<std::filesystem::path>& files,
     }
     schema.Set(key, *parsed.get("v"), "--set " + item);
   }
+  for (const std::string& item : overrides)
+    CheckLearnerOverride(item, item.substr(0, item.find('=')), config.agent.algorithm);
   ValidateConfig(config);
   return config;
 }
@@ -302,9 +364,9 @@ void ValidateConfig(const Config& config) {
                      " must be below the Nyquist frequency 1 / (2 robot.control_dt) = " +
                      std::to_string(0.5 / config.robot.control_dt) + " Hz; 0 turns the filter off");
   }
-  if (config.safety.updates_per_step > config.agent.utd) {
+  if (config.safety.updates_per_step > config.agent.learner().utd) {
     throw InputError("safety.updates_per_step = " + std::to_string(config.safety.updates_per_step) +
-                     " exceeds agent.utd = " + std::to_string(config.agent.utd) +
+                     " exceeds " + config.agent.algorithm + ".utd = " + std::to_string(config.agent.learner().utd) +
                      ": the safety critic trains on the agent's batch, one slice per update; lower it");
   }
   ValidateLimits(config);

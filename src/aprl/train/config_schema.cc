@@ -175,9 +175,9 @@ std::string ConfigSchema::ClosestKey(const std::string& key) const {
   std::string best;
   size_t best_distance = std::string::npos;
   for (const Entry& e : entries_) {
-    // A right name in the wrong section is the likeliest slip, so it counts as close.
+    // A right (or nearly right) name in the wrong section is the likeliest slip, so it counts as close.
     size_t d = EditDistance(key, e.key);
-    if (Name(key) == Name(e.key)) d = std::min<size_t>(d, 1);
+    d = std::min(d, EditDistance(Name(key), Name(e.key)) + 1);
     if (d < best_distance) {
       best_distance = d;
       best = e.key;
@@ -189,7 +189,13 @@ std::string ConfigSchema::ClosestKey(const std::string& key) const {
 void ConfigSchema::Set(const std::string& key, const toml::node& value, const std::string& origin) const {
   const Entry* entry = Find(key);
   if (entry == nullptr) {
-    throw InputError(origin + ": unknown config key '" + key + "'; did you mean '" + ClosestKey(key) + "'?");
+    // The same name in several sections (each learner's utd, ...): all of them are candidates.
+    std::string candidates;
+    for (const Entry& e : entries_) {
+      if (Name(e.key) == Name(key)) candidates += (candidates.empty() ? "'" : "' or '") + e.key;
+    }
+    candidates = candidates.empty() ? "'" + ClosestKey(key) + "'" : candidates + "'";
+    throw InputError(origin + ": unknown config key '" + key + "'; did you mean " + candidates + "?");
   }
   const std::string problem = entry->set(value);
   if (!problem.empty()) {

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/agent.h"
 #include "aprl/task/walk_reward.h"
 
 namespace aprl {

@@ -22,7 +22,7 @@ std::filesystem::path StateFilePath(const std::filesystem::path& checkpoint) {
   return checkpoint / kStateFile;
 }
 
-void SaveLearnerFiles(const std::filesystem::path& dir, DroqAgent& agent, const ReplayBuffer& buffer,
+void SaveLearnerFiles(const std::filesystem::path& dir, Agent& agent, const ReplayBuffer& buffer,
                       SafetyCritic* safety, const nlohmann::json& state) {
   SaveAgentState(agent, dir / kAgentFile);
   buffer.Save(dir / kReplayFile);
@@ -30,7 +30,7 @@ void SaveLearnerFiles(const std::filesystem::path& dir, DroqAgent& agent, const 
   WriteFileAtomically(dir / kStateFile, state.dump());
 }
 
-nlohmann::json LoadLearnerFiles(const std::filesystem::path& checkpoint, DroqAgent& agent,
+nlohmann::json LoadLearnerFiles(const std::filesystem::path& checkpoint, Agent& agent,
                                 ReplayBuffer& buffer, SafetyCritic* safety,
                                 const std::function<void(const nlohmann::json&)>& check_state) {
   const std::filesystem::path state_path = StateFilePath(checkpoint);
@@ -108,11 +108,9 @@ void CheckFinite(const UpdateInfo& info, int64_t step) {
   }
 }
 
-void CheckFiniteWeights(DroqAgent& agent, int64_t step) {
-  for (const ParameterList* params :
-       {&agent.actor().network().parameters(), &agent.critics().critic(0).parameters(),
-        &agent.dynamics().network().parameters()}) {
-    for (const Parameter* p : *params) {
+void CheckFiniteWeights(Agent& agent, int64_t step) {
+  for (const AgentLayout::Network& network : agent.Layout().networks) {
+    for (const Parameter* p : network.tensors) {
       if (!p->value.allFinite()) {
         throw TrainingDiverged("weight " + p->name + " is not finite at step " + std::to_string(step) +
                                "; training stopped, the last good checkpoint is kept");

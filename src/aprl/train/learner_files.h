@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/agent.h"
 #include "aprl/agent/replay_buffer.h"
 #include "aprl/agent/safety_critic.h"
 #include "aprl/core/error.h"
@@ -28,12 +28,12 @@ class TrainingDiverged : public std::runtime_error {
 inline constexpr char kSafetyCriticFile[] = "safety_critic.safetensors";
 
 // Writes the agent, the replay buffer, the fall critic (when not null) and `state` into checkpoint `dir`.
-void SaveLearnerFiles(const std::filesystem::path& dir, DroqAgent& agent, const ReplayBuffer& buffer,
+void SaveLearnerFiles(const std::filesystem::path& dir, Agent& agent, const ReplayBuffer& buffer,
                       SafetyCritic* safety, const nlohmann::json& state);
 // Reads them back from a checked checkpoint; returns the state document (InputError naming a bad file).
 // check_state(state) runs first, before anything is loaded: it throws InputError (nlohmann::json::exception
 // for a missing key) when the document is not this trainer's; the state's step must be the folder's.
-nlohmann::json LoadLearnerFiles(const std::filesystem::path& checkpoint, DroqAgent& agent,
+nlohmann::json LoadLearnerFiles(const std::filesystem::path& checkpoint, Agent& agent,
                                 ReplayBuffer& buffer, SafetyCritic* safety,
                                 const std::function<void(const nlohmann::json&)>& check_state);
 // The state document's path in `checkpoint`, for error messages.
@@ -68,7 +68,7 @@ void ReadState(const std::string& origin, Read read) {
 
 // TrainingDiverged when a loss of `info` is not finite at `step`.
 void CheckFinite(const UpdateInfo& info, int64_t step);
-// TrainingDiverged when a weight of the actor, the first critic or the dynamics model is not finite.
-void CheckFiniteWeights(DroqAgent& agent, int64_t step);
+// TrainingDiverged when a weight or normalisation statistic of any of the agent's networks is not finite.
+void CheckFiniteWeights(Agent& agent, int64_t step);
 
 }  // namespace aprl

@@ -15,7 +15,7 @@ namespace aprl {
 
 class PolicySnapshot {
  public:
-  // Learner: copies `actor`'s weights as the next version.
+  // Learner: copies `actor`'s weights and normalisation statistics as the next version.
   void Publish(Actor& actor);
   // Control: when a version newer than *version is there and the lock is free now, copies it into `actor`,
   // sets *version and returns true; otherwise returns false at once.

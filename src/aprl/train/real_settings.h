@@ -29,7 +29,7 @@ struct RealSettings {
   // below this share of the robot's weight on the feet (with gravity felt) the trunk rests on the ground and
   // the legs' velocity is taken as zero (see VelocityEstimatorSettings); 0 = off, the released estimator
   double estimator_support_fraction = 0.5;
-  // the learner's ceiling, in agent updates (each agent.utd critic steps) per environment step: it updates
+  // the learner's ceiling, in agent updates (each utd critic steps of the learner) per environment step: it updates
   // as fast as it can up to this, so it never trains harder on the data than the method's ratio (e.g. while
   // the robot waits for the operator); 0 = no ceiling
   double max_updates_per_step = 1.0;

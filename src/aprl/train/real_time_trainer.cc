@@ -97,10 +97,10 @@ RealTimeTrainer::RealTimeTrainer(const Config& config, const std::filesystem::pa
       task_(robot_, config.task, config.reward, config.robot.control_dt,
             static_cast<uint64_t>(config.run.seed)),
       control_limits_(RunActionLimits(config.limits, task_.action_pipeline().rescale())),
-      control_actor_(kObservationDim, kActionDim, config.agent),
+      control_actor_(kObservationDim, kActionDim, ActorSpecFor(config.agent)),
       explore_rng_(static_cast<uint64_t>(config.run.seed), "real.explore"),
       warmup_rng_(static_cast<uint64_t>(config.run.seed), "real.warmup"),
-      agent_(kObservationDim, kActionDim, config.agent, static_cast<uint64_t>(config.run.seed)),
+      agent_(MakeAgent(kObservationDim, kActionDim, config.agent, static_cast<uint64_t>(config.run.seed))),
       buffer_(config.agent.replay_capacity, kObservationDim, kActionDim,
               static_cast<uint64_t>(config.run.seed)),
       soft_limit_(config.limits),
@@ -109,7 +109,7 @@ RealTimeTrainer::RealTimeTrainer(const Config& config, const std::filesystem::pa
       checkpoints_(run_dir, config.train.keep_checkpoints),
       progress_(terminal) {
   soft_limit_value_ = soft_limit_.value();
-  snapshot_.Publish(agent_.actor());
+  snapshot_.Publish(agent_->actor());
 }
 
 RealTimeTrainer::~RealTimeTrainer() {
@@ -129,7 +129,7 @@ int64_t RealTimeTrainer::ResumeFromCheckpoint() {
   };
   const auto latest = checkpoints_.LoadNewest(
       [&](const std::filesystem::path& checkpoint) {
-        const nlohmann::json s = LoadLearnerFiles(checkpoint, agent_, buffer_, nullptr, check);
+        const nlohmann::json s = LoadLearnerFiles(checkpoint, *agent_, buffer_, nullptr, check);
         ReadState(StateFilePath(checkpoint).string(), [&] {
           ReadCounters(s, counters_);
           RestoreLearningState(s, soft_limit_, surprise_, interval_);
@@ -140,7 +140,7 @@ int64_t RealTimeTrainer::ResumeFromCheckpoint() {
     counters_.shrinks = soft_limit_.shrinks();
     counters_.resets = soft_limit_.resets();
     soft_limit_value_ = soft_limit_.value();
-    snapshot_.Publish(agent_.actor());
+    snapshot_.Publish(agent_->actor());
     log_("resumed the learning state of " + latest->string() + " at step " + std::to_string(counters_.step));
   }
   MetricsWriter::TruncateAfter(run_dir_ / kMetricsFile, counters_.step);
@@ -203,7 +203,7 @@ void RealTimeTrainer::LearnerLoop() {
     if (MayUpdate()) {
       if (update_hook_) update_hook_();
       Update();
-      snapshot_.Publish(agent_.actor());
+      snapshot_.Publish(agent_->actor());
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
@@ -224,14 +224,14 @@ void RealTimeTrainer::Absorb(const Transition& t) {
     double newest_error = 0;
     const double signal = SurpriseSignal(
         config_.limits, config_.train, {t.observation, t.action, t.next_observation, t.fell, counters_.step},
-        agent_.dynamics(), buffer_, surprise_, &newest_error);
+        agent_->dynamics(), buffer_, surprise_, &newest_error);
     interval_.AddDynamicsError(newest_error);
-    const SoftLimitEvent event = soft_limit_.Observe(signal, t.fell, config_.agent.utd);
+    const SoftLimitEvent event = soft_limit_.Observe(signal, t.fell, agent_->utd());
     update_limit_ = event.soft_limit;
     soft_limit_value_ = soft_limit_.value();
     if (event.reset_networks) {
-      agent_.Reinitialize();
-      snapshot_.Publish(agent_.actor());
+      agent_->Reinitialize();
+      snapshot_.Publish(agent_->actor());
       log_("step " + std::to_string(counters_.step + 1) + ": networks re-initialised");
     }
     counters_.shrinks = soft_limit_.shrinks();
@@ -255,8 +255,8 @@ void RealTimeTrainer::Absorb(const Transition& t) {
 }
 
 void RealTimeTrainer::Update() {
-  buffer_.Sample(agent_.samples_per_update(), &batch_);
-  const UpdateInfo info = agent_.Update(batch_, action_limits_.Penalty(update_limit_));
+  buffer_.Sample(agent_->samples_per_update(), &batch_);
+  const UpdateInfo info = agent_->Update(batch_, action_limits_.Penalty(update_limit_));
   CheckFinite(info, counters_.step);
   interval_.AddUpdate(info);
   ++counters_.updates;
@@ -299,7 +299,7 @@ nlohmann::json RealTimeTrainer::TimingJson() const {
 }
 
 void RealTimeTrainer::SaveCheckpoint() {
-  CheckFiniteWeights(agent_, counters_.step);
+  CheckFiniteWeights(*agent_, counters_.step);
   nlohmann::json s;
   s["format"] = kStateFormat;
   s["real_time"] = true;
@@ -308,13 +308,13 @@ void RealTimeTrainer::SaveCheckpoint() {
   AddLearningState(soft_limit_, surprise_, interval_, s);
   s["timing"] = TimingJson();
   checkpoints_.Save(counters_.step, [&](const std::filesystem::path& dir) {
-    SaveLearnerFiles(dir, agent_, buffer_, nullptr, s);
+    SaveLearnerFiles(dir, *agent_, buffer_, nullptr, s);
   });
 }
 
 void RealTimeTrainer::Finish() {
   WriteFinalFolder(run_dir_, counters_.step,
-                   [this](const std::filesystem::path& folder) { SaveAgentNetworks(agent_, folder); });
+                   [this](const std::filesystem::path& folder) { SaveAgentNetworks(*agent_, folder); });
   nlohmann::json summary = RunSummary(counters_, soft_limit_, config_.limits);
   summary.update(TimingJson());
   WriteFileAtomically(run_dir_ / kSummaryFile, summary.dump(2) + "\n");

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/agent.h"
 #include "aprl/agent/replay_buffer.h"
 #include "aprl/core/random.h"
 #include "aprl/limits/action_limits.h"
@@ -128,7 +128,7 @@ class RealTimeTrainer {
   std::exception_ptr control_error_;
 
   // learner thread only
-  DroqAgent agent_;
+  std::unique_ptr<Agent> agent_;
   ReplayBuffer buffer_;
   SoftLimit soft_limit_;
   ActionLimits action_limits_;

@@ -39,7 +39,7 @@ Trainer::Trainer(const Config& config, const std::filesystem::path& run_dir,
       robot_(ResolvedSim(config), config.robot, static_cast<uint64_t>(config.run.seed)),
       task_(robot_, config.task, config.reward, config.robot.control_dt,
             static_cast<uint64_t>(config.run.seed)),
-      agent_(kObservationDim, kActionDim, config.agent, static_cast<uint64_t>(config.run.seed)),
+      agent_(MakeAgent(kObservationDim, kActionDim, config.agent, static_cast<uint64_t>(config.run.seed))),
       buffer_(config.agent.replay_capacity, kObservationDim, kActionDim,
               static_cast<uint64_t>(config.run.seed)),
       soft_limit_(config.limits),
@@ -74,7 +74,7 @@ Eigen::VectorXf Trainer::ChooseAction(double soft_limit) {
   if (counters_.step < config_.train.start_training) {
     return action_limits_.RandomAction(soft_limit, config_.train.exploration_eps, warmup_rng_);
   }
-  return agent_.SampleAction(observation_);
+  return agent_->SampleAction(observation_);
 }
 
 void Trainer::Step() {
@@ -103,12 +103,12 @@ void Trainer::Step() {
   double newest_error = 0;
   const double signal = SurpriseSignal(config_.limits, config_.train,
                                        {observation_, action, result.observation, fell, counters_.step},
-                                       agent_.dynamics(), buffer_, surprise_, &newest_error);
+                                       agent_->dynamics(), buffer_, surprise_, &newest_error);
   interval_.AddDynamicsError(newest_error);
-  const SoftLimitEvent event = soft_limit_.Observe(signal, fell, config_.agent.utd);
+  const SoftLimitEvent event = soft_limit_.Observe(signal, fell, agent_->utd());
   if (learning) Update(event.soft_limit);
   if (event.reset_networks) {
-    agent_.Reinitialize();
+    agent_->Reinitialize();
     if (safety_) safety_->critic.Reinitialize();
     log_("step " + std::to_string(counters_.step + 1) + ": networks re-initialised (calm for " +
          std::to_string(config_.limits.reset_interval) + " gradient steps)");
@@ -135,19 +135,19 @@ void Trainer::Step() {
 }
 
 void Trainer::Update(double soft_limit) {
-  buffer_.Sample(agent_.samples_per_update(), &batch_);
+  buffer_.Sample(agent_->samples_per_update(), &batch_);
   const ActionPenalty* penalty = action_limits_.Penalty(soft_limit);
   if (safety_) {
     safety_->sum.set(penalty, &safety_->penalty);
     penalty = &safety_->sum;
   }
-  const UpdateInfo info = agent_.Update(batch_, penalty);
+  const UpdateInfo info = agent_->Update(batch_, penalty);
   CheckFinite(info, counters_.step);
   interval_.AddUpdate(info);
   // After the agent's step, so a' for the fall critic's target comes from the updated actor.
   if (safety_)
     interval_.AddSafetyLoss(
-        safety_->critic.UpdateFromAgentBatch(batch_, config_.agent.batch_size, agent_.actor()));
+        safety_->critic.UpdateFromAgentBatch(batch_, agent_->batch_size(), agent_->actor()));
   ++counters_.updates;
 }
 
@@ -248,16 +248,16 @@ void Trainer::RestoreStateJson(const nlohmann::json& s, const std::string& origi
 }
 
 void Trainer::SaveCheckpoint() {
-  CheckFiniteWeights(agent_, counters_.step);
+  CheckFiniteWeights(*agent_, counters_.step);
   const nlohmann::json state = StateJson();
   checkpoints_.Save(counters_.step, [&](const std::filesystem::path& dir) {
-    SaveLearnerFiles(dir, agent_, buffer_, safety_ ? &safety_->critic : nullptr, state);
+    SaveLearnerFiles(dir, *agent_, buffer_, safety_ ? &safety_->critic : nullptr, state);
   });
 }
 
 void Trainer::LoadCheckpoint(const std::filesystem::path& checkpoint, bool environment) {
   const nlohmann::json state =
-      LoadLearnerFiles(checkpoint, agent_, buffer_, safety_ ? &safety_->critic : nullptr,
+      LoadLearnerFiles(checkpoint, *agent_, buffer_, safety_ ? &safety_->critic : nullptr,
                        [this](const nlohmann::json& s) { CheckState(s); });
   RestoreStateJson(state, StateFilePath(checkpoint).string(), environment);
   log_((environment ? "resumed from " : "continuing the learning state of ") + checkpoint.string() +
@@ -267,7 +267,7 @@ void Trainer::LoadCheckpoint(const std::filesystem::path& checkpoint, bool envir
 void Trainer::Finish() {
   FaultPoint("finish");
   WriteFinalFolder(run_dir_, counters_.step, [this](const std::filesystem::path& folder) {
-    SaveAgentNetworks(agent_, folder);
+    SaveAgentNetworks(*agent_, folder);
     if (!safety_) return;
     TensorMap tensors;
     std::map<std::string, std::string> metadata;
@@ -276,7 +276,7 @@ void Trainer::Finish() {
   });
   FaultPoint("final");
   nlohmann::json summary = RunSummary(counters_, soft_limit_, config_.limits);
-  if (evaluate_) summary.update(evaluate_(agent_));
+  if (evaluate_) summary.update(evaluate_(*agent_));
   // Last: a summary.json that reports every step is what marks the run complete.
   WriteFileAtomically(run_dir_ / kSummaryFile, summary.dump(2) + "\n");
 }

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/agent.h"
 #include "aprl/agent/replay_buffer.h"
 #include "aprl/agent/safety_critic.h"
 #include "aprl/core/random.h"
@@ -47,7 +47,7 @@ class Trainer {
   // Called after every environment step with the new step count (e.g. to record a video clip).
   void set_step_hook(std::function<void(int64_t)> hook) { step_hook_ = std::move(hook); }
   // What the end of the run adds to summary.json (e.g. {"eval": ...}), computed after final/ is written.
-  void set_evaluation(std::function<nlohmann::json(DroqAgent&)> evaluate) { evaluate_ = std::move(evaluate); }
+  void set_evaluation(std::function<nlohmann::json(Agent&)> evaluate) { evaluate_ = std::move(evaluate); }
   // Trains until config.train.steps, or until `stop` becomes true or the step reaches `pause_at` (if > 0):
   // then it checkpoints and returns false. Returns true when the run is complete: final/ published, then
   // the evaluation, then summary.json, the mark of a complete run, in one write. A run resumed at its last
@@ -55,7 +55,7 @@ class Trainer {
   bool Run(const std::atomic<bool>& stop, int64_t pause_at = 0);
 
   int64_t step() const { return counters_.step; }
-  DroqAgent& agent() { return agent_; }
+  Agent& agent() { return *agent_; }
 
  private:
   // The CMDP baseline's fall critic and the penalty it adds to the limits' (safety.weight > 0 only).
@@ -85,10 +85,10 @@ class Trainer {
   std::filesystem::path run_dir_;
   std::function<void(const std::string&)> log_;
   std::function<void(int64_t)> step_hook_;
-  std::function<nlohmann::json(DroqAgent&)> evaluate_;
+  std::function<nlohmann::json(Agent&)> evaluate_;
   MujocoGo1 robot_;
   Go1WalkTask task_;
-  DroqAgent agent_;
+  std::unique_ptr<Agent> agent_;
   ReplayBuffer buffer_;
   SoftLimit soft_limit_;
   ActionLimits action_limits_;

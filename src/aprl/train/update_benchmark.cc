@@ -6,11 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/agent.h"
 #include "aprl/agent/replay_buffer.h"
 #include "aprl/core/line_process.h"
 #include "aprl/core/random.h"
 #include "aprl/limits/hinge_penalty.h"
+#include "aprl/train/update_flops.h"
 
 namespace aprl {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 class UpdateWorkload {
  public:
   UpdateWorkload(int obs_dim, int action_dim, const AgentSettings& settings)
-      : agent_(obs_dim, action_dim, settings, 0),
+      : agent_(MakeAgent(obs_dim, action_dim, settings, 0)),
         buffer_(10000, obs_dim, action_dim, 0),
         penalty_(10.0f, 0.5f) {
     Rng rng(0, "bench_data");
@@ -31,25 +32,26 @@ class UpdateWorkload {
       buffer_.Insert(obs.data(), action.data(), static_cast<float>(rng.Normal()), rng.Uniform() < 0.02 ? 0.f : 1.f,
                      next.data());
     }
-    buffer_.Sample(settings.batch_size, &slice_);
-    next_action_ = Eigen::MatrixXf::Random(action_dim, settings.batch_size) * 0.9f;
-    next_log_prob_ = Eigen::RowVectorXf::Random(settings.batch_size);
+    const int b = agent_->batch_size();
+    buffer_.Sample(b, &slice_);
+    next_action_ = Eigen::MatrixXf::Random(action_dim, b) * 0.9f;
+    next_log_prob_ = Eigen::RowVectorXf::Random(b);
   }
 
   // Sampling from the buffer included, as in the twin and in training.
   void EnvStep() {
-    buffer_.Sample(agent_.samples_per_update(), &batch_);
-    agent_.Update(batch_, &penalty_);
+    buffer_.Sample(agent_->samples_per_update(), &batch_);
+    agent_->Update(batch_, &penalty_);
   }
 
   void CriticUpdate() {
     const CriticTargetInputs target{slice_.next_observation, next_action_, next_log_prob_, slice_.reward,
                                     slice_.mask, 0.1f};
-    agent_.critics().Update(slice_.observation, slice_.action, target);
+    agent_->CriticUpdate(slice_.observation, slice_.action, target);
   }
 
  private:
-  DroqAgent agent_;
+  std::unique_ptr<Agent> agent_;
   ReplayBuffer buffer_;
   HingePenalty penalty_;
   TransitionBatch batch_, slice_;
@@ -66,25 +68,6 @@ std::vector<double> Time(int repetitions, F&& f) {
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   return ms;
-}
-
-// Σ over layers of inputs × outputs: multiply-adds per column of one forward pass, and of the input
-// gradient (which skips the first layer except for `first_rows` of its inputs).
-struct LayerMacs {
-  double forward = 0, input_gradient = 0;
-};
-
-LayerMacs Macs(int inputs, const std::vector<int>& hidden, int outputs, int first_rows) {
-  LayerMacs m;
-  int width = inputs;
-  std::vector<int> widths = hidden;
-  widths.push_back(outputs);
-  for (size_t i = 0; i < widths.size(); ++i) {
-    m.forward += static_cast<double>(width) * widths[i];
-    m.input_gradient += static_cast<double>(i == 0 ? first_rows : width) * widths[i];
-    width = widths[i];
-  }
-  return m;
 }
 
 // The twin's replies are JSON lines; the first is {"ready": true, ...}.
@@ -111,29 +94,12 @@ TimingSummary Summarize(std::vector<double> ms) {
   return s;
 }
 
-double CriticUpdateFlops(int obs_dim, int action_dim, const AgentSettings& a) {
-  const LayerMacs critic = Macs(obs_dim + action_dim, a.critic_hidden, 1, 0);
-  // Target forward, critic forward, weight gradients, input gradients, per member.
-  const double per_member = 3 * critic.forward + critic.input_gradient;
-  return 2.0 * a.batch_size * a.num_critics * per_member;
-}
+namespace {
 
-double EnvStepFlops(int obs_dim, int action_dim, const AgentSettings& a) {
-  const LayerMacs actor = Macs(obs_dim, a.actor_hidden, 2 * action_dim, 0);
-  const LayerMacs critic = Macs(obs_dim + action_dim, a.critic_hidden, 1, action_dim);
-  const LayerMacs dynamics = Macs(obs_dim + action_dim, a.dynamics_hidden, obs_dim, 0);
-  const double b = a.batch_size;
-  const double next_actions = a.utd * b * actor.forward;
-  // Actor step: actor forward and backward, critics forward and input gradient (no weight gradients).
-  const double actor_step = b * (2 * actor.forward + actor.input_gradient) +
-                            b * a.num_critics * (critic.forward + critic.input_gradient);
-  const double dynamics_step = b * (2 * dynamics.forward + dynamics.input_gradient);
-  return a.utd * CriticUpdateFlops(obs_dim, action_dim, a) + 2.0 * (next_actions + actor_step + dynamics_step);
-}
-
-UpdateBenchmarkResult RunUpdateBenchmark(const AgentSettings& agent, const UpdateBenchmarkSettings& settings,
-                                         const std::function<void(const std::string&)>& progress) {
-  UpdateBenchmarkResult result;
+LearnerBenchmark RunLearner(const AgentSettings& agent, const UpdateBenchmarkSettings& settings,
+                            const std::function<void(const std::string&)>& progress) {
+  LearnerBenchmark result;
+  result.algorithm = agent.algorithm;
   result.env_step_gflop = EnvStepFlops(settings.obs_dim, settings.action_dim, agent) * 1e-9;
   result.critic_update_gflop = CriticUpdateFlops(settings.obs_dim, settings.action_dim, agent) * 1e-9;
 
@@ -146,31 +112,39 @@ UpdateBenchmarkResult RunUpdateBenchmark(const AgentSettings& agent, const Updat
   }
   std::unique_ptr<LineProcess> twin;
   if (settings.torch) {
+    const std::filesystem::path script = settings.torch_folder / (agent.algorithm + "_torch.py");
     try {
-      twin = std::make_unique<LineProcess>(std::vector<std::string>{
-          settings.python, settings.torch_script.string(), "--serve"});
+      twin = std::make_unique<LineProcess>(std::vector<std::string>{settings.python, script.string(), "--serve"});
       const nlohmann::json ready = nlohmann::json::parse(twin->ReadLine());
       result.torch_version = ready.value("torch_version", "");
       result.torch_threads = ready.value("threads", 0);
     } catch (const std::exception& e) {
-      result.torch_error = std::string("the PyTorch twin did not start: ") + e.what();
+      result.torch_error = "the PyTorch twin " + script.string() + " did not start: " + e.what();
       twin.reset();
     }
   }
 
   const int per_round = std::max(1, settings.repetitions / settings.rounds);
+  // A timed sample of an environment step is the mean over the steps that hold one actor step: CrossQ's
+  // actor steps every policy_delay critic steps, so at utd 1 a sample of three steps holds one (the twin's).
+  const int steps =
+      agent.algorithm == "crossq" ? std::max(1, agent.crossq.policy_delay / agent.crossq.common.utd) : 1;
   std::vector<std::vector<double>> env(workloads.size()), critic(workloads.size());
   std::vector<double> torch_env, torch_critic;
   for (int round = 0; round < settings.rounds; ++round) {
     for (size_t w = 0; w < workloads.size(); ++w) {
-      for (double t : Time(per_round, [&] { workloads[w]->EnvStep(); })) env[w].push_back(t);
+      for (double t : Time(per_round, [&] {
+             for (int i = 0; i < steps; ++i) workloads[w]->EnvStep();
+           }))
+        env[w].push_back(t / steps);
       for (double t : Time(per_round, [&] { workloads[w]->CriticUpdate(); })) critic[w].push_back(t);
     }
     if (twin) {
       for (double t : TwinTimes(*twin, "env_step", "env_step_ms", per_round)) torch_env.push_back(t);
       for (double t : TwinTimes(*twin, "critic_update", "critic_update_ms", per_round)) torch_critic.push_back(t);
     }
-    progress("round " + std::to_string(round + 1) + "/" + std::to_string(settings.rounds) + " done");
+    progress(agent.algorithm + ": round " + std::to_string(round + 1) + "/" + std::to_string(settings.rounds) +
+             " done");
   }
 
   double best = 1e300;
@@ -184,6 +158,19 @@ UpdateBenchmarkResult RunUpdateBenchmark(const AgentSettings& agent, const Updat
   if (twin) {
     result.torch_env_step = Summarize(torch_env);
     result.torch_critic_update = Summarize(torch_critic);
+  }
+  return result;
+}
+
+}  // namespace
+
+UpdateBenchmarkResult RunUpdateBenchmark(const AgentSettings& agent, const UpdateBenchmarkSettings& settings,
+                                         const std::function<void(const std::string&)>& progress) {
+  UpdateBenchmarkResult result;
+  for (const std::string& algorithm : settings.algorithms) {
+    AgentSettings learner = agent;
+    learner.algorithm = algorithm;
+    result.learners.push_back(RunLearner(learner, settings, progress));
   }
   return result;
 }

@@ -1,5 +1,5 @@
-// The learner's throughput benchmark behind `aprl bench`: one critic update and one environment step of
-// updates (utd critic + actor + temperature + dynamics), timed against the plain PyTorch twin.
+// The learners' throughput benchmark behind `aprl bench`: one critic update and one environment step of
+// updates (utd critic + actor + temperature + dynamics) of each learner, timed against its plain PyTorch twin.
 #pragma once
 
 #include <filesystem>
@@ -15,13 +15,14 @@ namespace aprl {
 struct UpdateBenchmarkSettings {
   int obs_dim = 59;
   int action_dim = 12;
+  std::vector<std::string> algorithms = kAlgorithms;  // the learners to time
   int repetitions = 40;           // timed repetitions of each measurement, per configuration
   int warmup = 3;                 // untimed environment steps first
   int rounds = 4;                 // repetitions are split into rounds that alternate with the twin
   std::vector<int> threads = {1, 2};
-  bool torch = true;              // also time bench/compare/droq_torch.py
+  bool torch = true;              // also time bench/compare/<algorithm>_torch.py
   std::string python = "/usr/bin/python3";  // Debian's python with python3-torch
-  std::filesystem::path torch_script;       // default: bench/compare/droq_torch.py of the source tree
+  std::filesystem::path torch_folder;       // default: bench/compare of the source tree
 };
 
 struct TimingSummary {
@@ -34,7 +35,9 @@ struct ThreadTiming {
   TimingSummary env_step, critic_update;
 };
 
-struct UpdateBenchmarkResult {
+// One learner's timings.
+struct LearnerBenchmark {
+  std::string algorithm;
   std::vector<ThreadTiming> ours;
   int best_threads = 0;                      // the thread count with the lowest env-step median
   std::optional<TimingSummary> torch_env_step, torch_critic_update;
@@ -45,13 +48,14 @@ struct UpdateBenchmarkResult {
   double critic_update_gflop = 0;
 };
 
+struct UpdateBenchmarkResult {
+  std::vector<LearnerBenchmark> learners;  // in the order of settings.algorithms
+};
+
 // Summary statistics of timings in milliseconds.
 TimingSummary Summarize(std::vector<double> samples_ms);
-// Runs the benchmark; `progress` gets one line per finished round.
+// Runs the benchmark with `agent`'s settings for each learner; `progress` gets one line per finished round.
 UpdateBenchmarkResult RunUpdateBenchmark(const AgentSettings& agent, const UpdateBenchmarkSettings& settings,
                                          const std::function<void(const std::string&)>& progress);
-// Matrix-product FLOPs of one critic update and of one environment step of updates with these layer sizes.
-double CriticUpdateFlops(int obs_dim, int action_dim, const AgentSettings& agent);
-double EnvStepFlops(int obs_dim, int action_dim, const AgentSettings& agent);
 
 }  // namespace aprl
