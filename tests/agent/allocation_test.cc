@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "aprl/agent/droq_agent.h"
+#include "aprl/agent/agent.h"
 #include "aprl/agent/replay_buffer.h"
 #include "aprl/limits/hinge_penalty.h"
 #include "testing/malloc_counter.h"
@@ -12,11 +12,10 @@
 namespace aprl {
 namespace {
 
-TEST(AllocationTest, UpdateAndSamplingDoNotAllocateAfterWarmUp) {
-  AgentSettings settings;  // the paper's sizes: 256-unit layers, batch 256, so Eigen's large-product paths run
-  settings.droq.common.utd = 4;
+// The paper's sizes: 256-unit layers, batch 256, so Eigen's large-product paths run.
+void ExpectNoAllocation(AgentSettings settings) {
   settings.threads = 2;
-  DroqAgent agent(59, 12, settings, 0);
+  const std::unique_ptr<Agent> agent = MakeAgent(59, 12, settings, 0);
   ReplayBuffer buffer(2000, 59, 12, 0);
   std::vector<float> obs(59, 0.1f), action(12, 0.2f);
   for (int i = 0; i < 2000; ++i) {
@@ -25,20 +24,33 @@ TEST(AllocationTest, UpdateAndSamplingDoNotAllocateAfterWarmUp) {
   }
   const HingePenalty penalty(10.0f, 0.5f);
   TransitionBatch batch;
-  for (int i = 0; i < 2; ++i) {
-    buffer.Sample(agent.samples_per_update(), &batch);
-    agent.Update(batch, &penalty);
+  // CrossQ's actor steps every third update: the warm-up must include one.
+  for (int i = 0; i < 3; ++i) {
+    buffer.Sample(agent->samples_per_update(), &batch);
+    agent->Update(batch, &penalty);
   }
   long calls = 0;
   {
     const testing::MallocCounter counter;
-    for (int i = 0; i < 2; ++i) {
-      buffer.Sample(agent.samples_per_update(), &batch);
-      agent.Update(batch, &penalty);
+    for (int i = 0; i < 3; ++i) {
+      buffer.Sample(agent->samples_per_update(), &batch);
+      agent->Update(batch, &penalty);
     }
     calls = counter.calls();
   }
-  EXPECT_EQ(calls, 0);
+  EXPECT_EQ(calls, 0) << settings.algorithm;
+}
+
+TEST(AllocationTest, DroqUpdateAndSamplingDoNotAllocateAfterWarmUp) {
+  AgentSettings settings;
+  settings.droq.common.utd = 4;
+  ExpectNoAllocation(settings);
+}
+
+TEST(AllocationTest, CrossqUpdateAndSamplingDoNotAllocateAfterWarmUp) {
+  AgentSettings settings;
+  settings.algorithm = "crossq";
+  ExpectNoAllocation(settings);
 }
 
 }  // namespace

@@ -189,6 +189,49 @@ TEST(ResumeTest, ASmallerTargetIsRefusedAndNothingChanges) {
   EXPECT_THAT(ReadText(dir / "config.toml"), HasSubstr("steps = 200"));
 }
 
+TEST(TrainCommandTest, ACrossqRunResumesBitExactlyAfterSigterm) {
+  const std::string run = " --config " + std::string(APRL_SOURCE_DIR) +
+                          "/configs/aprl_crossq.toml --steps 200" + kSmallCrossqRun +
+                          " --set train.eval_seconds=0.5";
+  const fs::path whole = Folder("crossq_whole"), parts = Folder("crossq_parts");
+  ASSERT_EQ(RunAprl("train --out " + whole.string() + run).exit_code, 0);
+  // SIGTERM at step 130 (between checkpoints, mid-interval): the run checkpoints and exits 130.
+  const CommandRun stopped = RunAprl("train --out " + parts.string() + run, "APRL_FAULT=term@step:130");
+  EXPECT_EQ(stopped.exit_code, 130) << stopped.err;
+  EXPECT_THAT(stopped.err, HasSubstr("stopped at step 130"));
+  const CommandRun resumed = RunAprl("resume --run " + parts.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const RunResult a = ResultOf(whole), b = ResultOf(parts);
+  EXPECT_EQ(a.final_files, b.final_files);
+  EXPECT_EQ(a.metrics, b.metrics);
+  EXPECT_EQ(a.summary, b.summary);
+  // The exported networks hold the running statistics, under PyTorch's names.
+  EXPECT_THAT(a.final_files.at("critics.safetensors"), HasSubstr("critic1.0.renorm.running_var"));
+  EXPECT_THAT(a.final_files.at("actor.safetensors"), HasSubstr("actor.input_renorm.running_mean"));
+}
+
+TEST(TrainCommandTest, AnUnknownLearnerAndTheOtherLearnersKeyExitTwo) {
+  const CommandRun unknown = RunAprl("train --set agent.algorithm=sac --out " + Folder("sac").string());
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_THAT(unknown.err, HasSubstr("agent.algorithm"));
+  EXPECT_THAT(unknown.err, HasSubstr("one of \"droq\" \"crossq\""));
+  const CommandRun other = RunAprl("train --set crossq.utd=3 --out " + Folder("other_key").string());
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_THAT(other.err,
+              HasSubstr("crossq.utd is a key of the crossq learner, but agent.algorithm is 'droq'"));
+  EXPECT_FALSE(fs::exists(Folder("sac")));
+}
+
+TEST(TrainCommandTest, ContinuingARunWithTheOtherLearnerIsRefusedNamingBoth) {
+  const fs::path dir = Folder("droq_for_crossq");
+  ASSERT_EQ(RunAprl("train --steps 60 --out " + dir.string() + kSmallRun).exit_code, 0);
+  const CommandRun run = RunAprl("finetune --run " + dir.string() + " --scenario flat --steps 10 --out " +
+                                 Folder("crossq_finetune").string() + " --set agent.algorithm=crossq");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, HasSubstr("holds a droq agent"));
+  EXPECT_THAT(run.err, HasSubstr("asks for a crossq agent"));
+}
+
 TEST(TrainCommandTest, BadNumbersAndAnEmptyFolderNameAreRefusedWithTheRealBounds) {
   const CommandRun steps = RunAprl("train --steps 0 --out " + Folder("zero_steps").string());
   EXPECT_EQ(steps.exit_code, 2);

@@ -13,14 +13,21 @@
 
 namespace aprl {
 
-// Small layers, utd 2, the 5 ms physics step, short evaluations: seconds per command.
+// What every small run shares: small dynamics model and buffer, the 5 ms physics step, short evaluations.
+#define APRL_SMALL_RUN_COMMON                                                                         \
+  " --set 'agent.dynamics_hidden=[32,32]' --set agent.replay_capacity=1000"                           \
+  " --set sim.physics_dt=0.005 --set train.start_training=40 --set train.checkpoint_every=60"         \
+  " --set train.log_every=20 --set train.eval_seconds=0 --set eval.episodes=2 --set eval.seconds=0.5" \
+  " --set eval.max_seconds=1"
+
+// Small layers, utd 2, the 5 ms physics step, short evaluations: seconds per command (DroQ).
 inline constexpr char kSmallRun[] =
     " --set droq.utd=2 --set droq.batch_size=32 --set 'droq.actor_hidden=[32,32]'"
-    " --set 'droq.critic_hidden=[32,32]' --set 'agent.dynamics_hidden=[32,32]' --set "
-    "agent.replay_capacity=1000"
-    " --set sim.physics_dt=0.005 --set train.start_training=40 --set train.checkpoint_every=60"
-    " --set train.log_every=20 --set train.eval_seconds=0 --set eval.episodes=2 --set eval.seconds=0.5"
-    " --set eval.max_seconds=1";
+    " --set 'droq.critic_hidden=[32,32]'" APRL_SMALL_RUN_COMMON;
+// The same with CrossQ (its utd 1), for a --config whose agent.algorithm is crossq.
+inline constexpr char kSmallCrossqRun[] =
+    " --set crossq.batch_size=32 --set 'crossq.actor_hidden=[32,32]' --set 'crossq.critic_hidden=[32,32]'"
+    " --set crossq.renorm_warmup=50" APRL_SMALL_RUN_COMMON;
 
 struct CommandRun {
   int exit_code = -1;

@@ -29,6 +29,9 @@ Config SmallRun(int steps, Config c = LoadConfig({}, {})) {
   c.agent.droq.common.utd = 2;
   c.agent.droq.common.batch_size = 32;
   c.agent.droq.common.actor_hidden = c.agent.droq.common.critic_hidden = c.agent.dynamics_hidden = {32, 32};
+  c.agent.crossq.common.batch_size = 32;
+  c.agent.crossq.common.actor_hidden = c.agent.crossq.common.critic_hidden = {32, 32};
+  c.agent.crossq.renorm_warmup = 20;
   c.agent.replay_capacity = 1000;
   c.sim.physics_dt = 0.005;
   c.limits.growth_steps = 200;
@@ -113,24 +116,32 @@ std::vector<std::string> MetricsColumn(const std::filesystem::path& run, const s
   return values;
 }
 
-TEST(TrainerTest, EveryMethodPresetTrains) {
+// Each method preset with each learner (`--set agent.algorithm=crossq` works on every preset).
+TEST(TrainerTest, EveryMethodPresetTrainsWithEitherLearner) {
   // preset → whether it acts through the soft limit A (then its columns hold values, else they stay empty)
   const std::map<std::string, bool> presets = {
-      {"aprl", true},        {"reference", true},       {"restricted", false},
-      {"no_reg", false},     {"hard_constraint", true}, {"non_adaptive", true},
-      {"reward_reg", false}, {"safety_critic", false}};
-  for (const auto& [name, uses_limit] : presets) {
-    const auto dir = FreshDir("preset_" + name);
-    const Config config = SmallRun(150, LoadConfig(DefaultConfigPath().parent_path() / (name + ".toml"), {}));
-    CreateRunFolder(dir, config, false);
-    Trainer trainer(config, dir, Log, false);
-    std::atomic<bool> stop{false};
-    ASSERT_TRUE(trainer.Run(stop)) << name;
-    const auto velocity = MetricsColumn(dir, "forward_velocity");
-    ASSERT_EQ(velocity.size(), 3u) << name;
-    for (const auto& v : velocity) EXPECT_TRUE(std::isfinite(std::stod(v))) << name << " " << v;
-    for (const auto& a : MetricsColumn(dir, "soft_limit")) {
-      EXPECT_EQ(std::isfinite(std::stod(a)), uses_limit) << name << " " << a;
+      {"aprl", true},          {"reference", true},       {"restricted", false},
+      {"no_reg", false},       {"hard_constraint", true}, {"non_adaptive", true},
+      {"reward_reg", false},   {"safety_critic", false},  {"aprl_crossq", true},
+      {"no_reg_crossq", false}};
+  for (const auto& [preset, uses_limit] : presets) {
+    for (const std::string algorithm : kAlgorithms) {
+      const std::string name = preset + " " + algorithm;
+      const auto dir = FreshDir("preset_" + preset + "_" + algorithm);
+      const Config config = SmallRun(150, LoadConfig(DefaultConfigPath().parent_path() / (preset + ".toml"),
+                                                     {"agent.algorithm=" + algorithm}));
+      CreateRunFolder(dir, config, false);
+      Trainer trainer(config, dir, Log, false);
+      std::atomic<bool> stop{false};
+      ASSERT_TRUE(trainer.Run(stop)) << name;
+      const auto velocity = MetricsColumn(dir, "forward_velocity");
+      ASSERT_EQ(velocity.size(), 3u) << name;
+      for (const auto& v : velocity) EXPECT_TRUE(std::isfinite(std::stod(v))) << name << " " << v;
+      for (const auto& a : MetricsColumn(dir, "soft_limit")) {
+        EXPECT_EQ(std::isfinite(std::stod(a)), uses_limit) << name << " " << a;
+      }
+      // the last row's interval has updates (from step 100)
+      EXPECT_TRUE(std::isfinite(std::stod(MetricsColumn(dir, "q_mean").back()))) << name;
     }
   }
 }

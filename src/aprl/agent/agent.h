@@ -2,6 +2,7 @@
 // none of them names a learner: DroqAgent (the paper's) and CrossqAgent implement it.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -9,8 +10,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "aprl/agent/action_penalty.h"
 #include "aprl/agent/actor.h"
@@ -28,7 +27,8 @@ struct UpdateInfo {
   float critic_loss = 0;           // mean over the update's critic steps
   float q_mean = 0;                // mean Q(s, a) of the last critic step
   float critic_gradient_norm = 0;  // global norm before clipping, last critic step
-  float actor_loss = 0;            // mean of α log π − mean_k Q_k + P (of the latest actor step)
+  int actor_steps = 0;             // actor and temperature steps in this update (CrossQ: often none)
+  float actor_loss = 0;            // mean of α log π − mean_k Q_k + P (of the update's last actor step)
   float penalty = 0;               // mean P of the actor's samples
   float entropy = 0;               // −mean log π of the actor's samples
   float temperature = 0;           // α after the step

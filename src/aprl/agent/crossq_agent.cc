@@ -41,37 +41,36 @@ UpdateInfo CrossqAgent::Update(const TransitionBatch& batch, const ActionPenalty
     actor_rng_.FillNormal(next_sample_.noise.data(), static_cast<int>(next_sample_.noise.size()));
     // The dynamics step is independent of the critics and the actor: it fills the other thread's time
     // while a' is drawn for the first slice.
-#pragma omp parallel sections num_threads(k == 0 ? settings_.threads : 1)
-    {
-#pragma omp section
-      actor_.Sample(next_observation, next_workspace_, next_sample_);
-#pragma omp section
-      if (k == 0) {
-        info.dynamics_loss = dynamics_.Update(batch.observation.middleCols(last, b),
-                                              batch.action.middleCols(last, b),
-                                              batch.next_observation.middleCols(last, b));
+#pragma omp parallel for num_threads(settings_.threads) schedule(static, 1)
+    for (int task = 0; task < 2; ++task) {
+      if (task == 0) {
+        actor_.Sample(next_observation, next_workspace_, next_sample_);
+      } else if (k == 0) {
+        info.dynamics_loss =
+            dynamics_.Update(batch.observation.middleCols(last, b), batch.action.middleCols(last, b),
+                             batch.next_observation.middleCols(last, b));
       }
     }
-    const CriticTargetInputs target{next_observation,           next_sample_.action,
-                                    next_sample_.log_prob,      batch.reward.segment(k * b, b),
-                                    batch.mask.segment(k * b, b), temperature_.value()};
+    const CriticTargetInputs target{next_observation,
+                                    next_sample_.action,
+                                    next_sample_.log_prob,
+                                    batch.reward.segment(k * b, b),
+                                    batch.mask.segment(k * b, b),
+                                    temperature_.value()};
     info.critic_loss +=
         critics_.Update(batch.observation.middleCols(k * b, b), batch.action.middleCols(k * b, b), target);
     if (++critic_steps_ % settings_.crossq.policy_delay == 0)
-      UpdateActorAndTemperature(batch.observation.middleCols(k * b, b), penalty);
+      UpdateActorAndTemperature(batch.observation.middleCols(k * b, b), penalty, info);
   }
   info.critic_loss /= static_cast<float>(slices);
   info.q_mean = critics_.last_q_mean();
   info.critic_gradient_norm = critics_.last_gradient_norm();
-  info.actor_loss = last_actor_.actor_loss;
-  info.penalty = last_actor_.penalty;
-  info.entropy = last_actor_.entropy;
-  info.temperature_loss = last_actor_.temperature_loss;
   info.temperature = temperature_.value();
   return info;
 }
 
-void CrossqAgent::UpdateActorAndTemperature(const ConstMatrixRef& obs, const ActionPenalty* penalty) {
+void CrossqAgent::UpdateActorAndTemperature(const ConstMatrixRef& obs, const ActionPenalty* penalty,
+                                            UpdateInfo& info) {
   noise_.resize(action_dim_, obs.cols());
   actor_rng_.FillNormal(noise_.data(), static_cast<int>(noise_.size()));
   // The actor normalises with its batch's statistics; the critics, frozen, with their running ones.
@@ -79,9 +78,10 @@ void CrossqAgent::UpdateActorAndTemperature(const ConstMatrixRef& obs, const Act
       actor_, NormMode::kTraining, obs, noise_, temperature_.value(),
       [this](const ConstMatrixRef& o, const ConstMatrixRef& a, float scale, Eigen::RowVectorXf& q,
              Eigen::MatrixXf& d_action) { critics_.MeanValueAndActionGradient(o, a, scale, q, d_action); },
-      penalty, last_actor_);
+      penalty, info);
   actor_.Step(actor_loss_.workspace());
-  last_actor_.temperature_loss = temperature_.Update(last_actor_.entropy);
+  info.temperature_loss = temperature_.Update(info.entropy);
+  ++info.actor_steps;
 }
 
 Eigen::VectorXf CrossqAgent::SampleAction(const Eigen::VectorXf& observation) {
@@ -95,7 +95,9 @@ Eigen::VectorXf CrossqAgent::DeterministicAction(const Eigen::VectorXf& observat
 AgentLayout CrossqAgent::Layout() {
   AgentLayout layout;
   ParameterList critics;
-  auto add = [](ParameterList& to, const ParameterList& from) { to.insert(to.end(), from.begin(), from.end()); };
+  auto add = [](ParameterList& to, const ParameterList& from) {
+    to.insert(to.end(), from.begin(), from.end());
+  };
   ParameterList actor = actor_.network().parameters();
   add(actor, actor_.network().statistics());
   layout.optimizers.push_back(&actor_.optimizer());
@@ -111,12 +113,13 @@ AgentLayout CrossqAgent::Layout() {
   layout.optimizers.push_back(&dynamics_.optimizer());
   layout.optimizers.push_back(&temperature_.optimizer());
   layout.generators = {{"init", &init_rng_}, {"actor", &actor_rng_}, {"explore", &explore_rng_}};
-  layout.counters.push_back({"critic_steps", [this] { return critic_steps_; },
-                             [this](int64_t steps) { critic_steps_ = steps; }});
+  layout.counters.push_back(
+      {"critic_steps", [this] { return critic_steps_; }, [this](int64_t steps) { critic_steps_ = steps; }});
   // Every layer of a network counts the same statistics updates; one count per network restores them all.
   auto renorm_steps = [&layout](const std::string& name, Mlp& network) {
     if (network.renorms().empty()) return;
-    layout.counters.push_back({"renorm_steps/" + name, [&network] { return network.renorms().front().steps(); },
+    layout.counters.push_back({"renorm_steps/" + name,
+                               [&network] { return network.renorms().front().steps(); },
                                [&network](int64_t steps) {
                                  for (BatchRenorm& r : network.renorms()) r.set_steps(steps);
                                }});

@@ -3,9 +3,8 @@
 // steps, and one dynamics step; batch renormalisation instead of target networks.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "aprl/agent/actor.h"
 #include "aprl/agent/actor_loss.h"
@@ -46,7 +45,7 @@ class CrossqAgent : public Agent {
 
  private:
   // The actor and temperature steps on obs (every policy_delay critic steps).
-  void UpdateActorAndTemperature(const ConstMatrixRef& obs, const ActionPenalty* penalty);
+  void UpdateActorAndTemperature(const ConstMatrixRef& obs, const ActionPenalty* penalty, UpdateInfo& info);
 
   AgentSettings settings_;
   int obs_dim_, action_dim_;
@@ -58,7 +57,6 @@ class CrossqAgent : public Agent {
   DynamicsModel dynamics_;
   Temperature temperature_;
   int64_t critic_steps_ = 0;  // since the start (the policy delay's phase survives a resume)
-  UpdateInfo last_actor_;     // of the latest actor step, reported until the next one
   ActorLoss actor_loss_;
   MlpWorkspace next_workspace_, act_workspace_;
   TanhGaussianSample next_sample_, act_sample_;

@@ -50,8 +50,9 @@ float DroqAgent::SampleNextActionsAndUpdateDynamics(const TransitionBatch& batch
 #pragma omp parallel for num_threads(settings_.threads) schedule(dynamic, 1)
   for (int task = 0; task <= slices; ++task) {
     if (task == 0) {
-      dynamics_loss = dynamics_.Update(batch.observation.middleCols(last, b), batch.action.middleCols(last, b),
-                                       batch.next_observation.middleCols(last, b));
+      dynamics_loss =
+          dynamics_.Update(batch.observation.middleCols(last, b), batch.action.middleCols(last, b),
+                           batch.next_observation.middleCols(last, b));
     } else {
       const int k = task - 1;
       actor_.Sample(batch.next_observation.middleCols(k * b, b), slice_workspaces_[omp_get_thread_num()],
@@ -71,9 +72,12 @@ UpdateInfo DroqAgent::Update(const TransitionBatch& batch, const ActionPenalty* 
   info.dynamics_loss = SampleNextActionsAndUpdateDynamics(batch);
   const float alpha = temperature_.value();
   for (int k = 0; k < slices; ++k) {
-    const CriticTargetInputs target{batch.next_observation.middleCols(k * b, b), next_samples_[k].action,
-                                    next_samples_[k].log_prob, batch.reward.segment(k * b, b),
-                                    batch.mask.segment(k * b, b), alpha};
+    const CriticTargetInputs target{batch.next_observation.middleCols(k * b, b),
+                                    next_samples_[k].action,
+                                    next_samples_[k].log_prob,
+                                    batch.reward.segment(k * b, b),
+                                    batch.mask.segment(k * b, b),
+                                    alpha};
     info.critic_loss +=
         critics_.Update(batch.observation.middleCols(k * b, b), batch.action.middleCols(k * b, b), target);
   }
@@ -103,6 +107,7 @@ void DroqAgent::UpdateActorAndTemperature(const ConstMatrixRef& obs, const Actio
   // The entropy is that of the pre-update actor's samples, as in the released code.
   info.temperature_loss = temperature_.Update(info.entropy);
   info.temperature = temperature_.value();
+  info.actor_steps = 1;
 }
 
 Eigen::VectorXf DroqAgent::SampleAction(const Eigen::VectorXf& observation) {

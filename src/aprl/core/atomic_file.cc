@@ -60,7 +60,8 @@ void AtomicFileWriter::Fail(const char* what, int error_number) {
 void AtomicFileWriter::Write(const void* data, size_t n) {
   if (fd_ < 0) throw std::logic_error("AtomicFileWriter::Write after Commit or failure: " + path_.string());
   // The tests' crash or full disk comes half-way through the file (core/fault_injection.h).
-  if (const Fault fault = FaultAt("write:" + path_.filename().string()); fault != Fault::kNone) {
+  if (const Fault fault = FaultAt("write:" + path_.filename().string());
+      fault == Fault::kKill || fault == Fault::kFail) {
     WriteAll(data, n / 2);
     if (fault == Fault::kKill) CrashNow();
     Fail("write", ENOSPC);

@@ -17,6 +17,7 @@ Fault FaultAt(std::string_view point) {
   const std::string_view action = fault.substr(0, at);
   if (action == "kill") return Fault::kKill;
   if (action == "fail") return Fault::kFail;
+  if (action == "term") return Fault::kTerm;
   return Fault::kNone;
 }
 
@@ -26,6 +27,9 @@ void FaultPoint(std::string_view point) {
       CrashNow();
     case Fault::kFail:
       throw std::runtime_error(std::string(point) + ": No space left on device (" + kFaultVariable + ")");
+    case Fault::kTerm:
+      std::raise(SIGTERM);
+      return;
     case Fault::kNone:
       return;
   }

@@ -60,8 +60,10 @@ void Mlp::RenormalizeBackward(size_t k, MlpWorkspace& ws, Eigen::MatrixXf& d, bo
   // With the running statistics the layer is a fixed affine map per feature.
   if (parameter_gradients) throw std::logic_error("Mlp: parameter gradients need a kTraining forward pass");
   const BatchRenorm& r = renorms_[k];
-  ws.eval_scale = r.weight.value.col(0).array() * (r.running_var.value.col(0).array() + r.settings().epsilon).rsqrt();
-  d.array().colwise() *= ws.eval_scale.array();
+  // An expression evaluated per column: the layers differ in width, so a stored vector would reallocate.
+  const auto scale =
+      r.weight.value.col(0).array() * (r.running_var.value.col(0).array() + r.settings().epsilon).rsqrt();
+  for (Eigen::Index j = 0; j < d.cols(); ++j) d.col(j).array() *= scale;
 }
 
 void Mlp::Forward(const ConstMatrixRef& x, MlpWorkspace& ws, Rng* dropout_rng, NormMode mode) const {
@@ -107,7 +109,8 @@ void Mlp::Backward(const ConstMatrixRef& x, const Eigen::MatrixXf& d_output, Mlp
     const size_t b = layer - 1;
     if (renorm) RenormalizeBackward(b + 1, ws, ws.grad, parameter_gradients);
     ReluBackward(renorm ? ws.activated[b] : ws.hidden[b], ws.grad);
-    if (spec_.layer_norm) norms_[b].Backward(ws.x_hat[b], ws.inv_std[b], ws.grad, ws.grad, parameter_gradients);
+    if (spec_.layer_norm)
+      norms_[b].Backward(ws.x_hat[b], ws.inv_std[b], ws.grad, ws.grad, parameter_gradients);
     if (dropout_) dropout_->Backward(ws.grad, ws.mask[b]);
     d = &ws.grad;
   }

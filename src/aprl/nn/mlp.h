@@ -3,10 +3,9 @@
 // normalisation statistics live in Mlp; activations of one batch live in an MlpWorkspace.
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "aprl/core/random.h"
 #include "aprl/nn/batch_renorm.h"
@@ -20,8 +19,8 @@ struct MlpSpec {
   int inputs = 0;
   std::vector<int> hidden;  // widths of the hidden blocks
   int outputs = 0;
-  float dropout = 0.0f;     // rate in every hidden block; 0 = no dropout layer
-  bool layer_norm = false;  // LayerNorm in every hidden block
+  float dropout = 0.0f;       // rate in every hidden block; 0 = no dropout layer
+  bool layer_norm = false;    // LayerNorm in every hidden block
   bool batch_renorm = false;  // BatchRenorm on the input and after every hidden ReLU
   BatchRenormSettings renorm;
 };
@@ -41,7 +40,6 @@ struct MlpWorkspace {
   std::vector<Eigen::MatrixXf> activated;   // ReLU output of each hidden block, before its BatchRenorm
   std::vector<BatchRenormCache> renorm;     // input's and each block's batch statistics (kTraining)
   Eigen::MatrixXf normalized_input;         // the input after its BatchRenorm
-  Eigen::VectorXf eval_scale;               // backward scratch of a kEval BatchRenorm
   Eigen::MatrixXf renorm_input_grad;        // d loss / d input, every row, through the input's BatchRenorm
   NormMode mode = NormMode::kEval;          // of the last Forward
   Eigen::MatrixXf output;                   // network output

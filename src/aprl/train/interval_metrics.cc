@@ -70,10 +70,13 @@ void IntervalMetrics::AddDynamicsError(double error) { dynamics_errors_.push_bac
 
 void IntervalMetrics::AddUpdate(const UpdateInfo& info) {
   critic_loss_.Add(info.critic_loss);
-  actor_loss_.Add(info.actor_loss);
-  penalty_.Add(info.penalty);
   temperature_.Add(info.temperature);
-  entropy_.Add(info.entropy);
+  // Means over the actor steps (CrossQ's come every policy_delay updates).
+  if (info.actor_steps > 0) {
+    actor_loss_.Add(info.actor_loss);
+    penalty_.Add(info.penalty);
+    entropy_.Add(info.entropy);
+  }
   q_mean_.Add(info.q_mean);
   dynamics_loss_.Add(info.dynamics_loss);
 }

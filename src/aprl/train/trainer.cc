@@ -1,6 +1,7 @@
 #include "aprl/train/trainer.h"
 
 #include <chrono>
+#include <cmath>
 #include <limits>
 
 #include "aprl/agent/agent_state.h"
@@ -182,6 +183,9 @@ bool Trainer::Run(const std::atomic<bool>& stop, int64_t pause_at) {
 
 void Trainer::EndInterval() {
   const double now = Now();
+  // The progress line shows the latest interval's values until the new one has its own.
+  if (std::isfinite(interval_.episode_return())) last_return_ = interval_.episode_return();
+  last_velocity_ = interval_.forward_velocity();
   metrics_writer_->Write(interval_.TakeRow(counters_, now - interval_start_));
   interval_start_ = now;
 }
@@ -190,12 +194,14 @@ void Trainer::ShowProgress(bool force) {
   const double now = Now();
   if (!force && now - last_progress_ < 1.0) return;
   last_progress_ = now;
-  ProgressFields fields{.step = counters_.step,
-                        .total = config_.train.steps,
-                        .steps_per_second = rate_.Add(now, counters_.step),
-                        .episode_return = interval_.episode_return(),
-                        .forward_velocity = interval_.forward_velocity(),
-                        .falls = counters_.falls};
+  ProgressFields fields{
+      .step = counters_.step,
+      .total = config_.train.steps,
+      .steps_per_second = rate_.Add(now, counters_.step),
+      .episode_return = std::isfinite(interval_.episode_return()) ? interval_.episode_return() : last_return_,
+      .forward_velocity =
+          std::isfinite(interval_.forward_velocity()) ? interval_.forward_velocity() : last_velocity_,
+      .falls = counters_.falls};
   if (UsesSoftLimit(config_.limits)) fields.soft_limit = soft_limit_.value();
   progress_.Show(ProgressText(fields));
 }

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -104,6 +105,8 @@ class Trainer {
   TransitionBatch batch_;
   Eigen::VectorXf observation_;
   double episode_return_ = 0;
+  double last_return_ = std::numeric_limits<double>::quiet_NaN();  // of the latest interval that had one
+  double last_velocity_ = std::numeric_limits<double>::quiet_NaN();
   int episode_length_ = 0;
   double session_start_ = 0, interval_start_ = 0, last_progress_ = 0, wall_at_session_start_ = 0;
 };
