@@ -128,9 +128,7 @@ class CrossQ:
     def __init__(self, warmup=WARMUP):
         self.actor = Actor(warmup)
         self.critics = nn.ModuleList([critic_net(warmup), critic_net(warmup)])
-        self.dynamics = nn.Sequential(nn.Linear(OBS + ACT, HIDDEN), nn.ReLU(),
-                                      nn.Linear(HIDDEN, HIDDEN), nn.ReLU(),
-                                      nn.Linear(HIDDEN, OBS))
+        self.dynamics = droq_torch.dynamics_net()
         self.log_alpha = torch.tensor(math.log(INIT_ALPHA), requires_grad=True)
         self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=ACTOR_LR, betas=BETAS)
         self.critic_opt = torch.optim.Adam(self.critics.parameters(), lr=CRITIC_LR, betas=BETAS)
@@ -314,24 +312,6 @@ def check(agent):
     return 0 if ok else 1
 
 
-def serve(agent, buffer):
-    while True:
-        line = sys.stdin.readline()
-        if not line:  # EOF
-            return 0
-        parts = line.split()
-        if not parts:
-            continue
-        if parts[0] == "quit":
-            return 0
-        if parts[0] in ("env_step", "critic_update") and len(parts) == 2 and parts[1].isdigit():
-            timer = time_env_steps if parts[0] == "env_step" else time_critic_updates
-            reply = {parts[0] + "_ms": timer(agent, buffer, int(parts[1]))}
-        else:
-            reply = {"error": "unknown command: " + line.strip()}
-        print(json.dumps(reply), flush=True)
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     mode = parser.add_mutually_exclusive_group(required=True)
@@ -356,7 +336,7 @@ def main():
     info = {"torch_version": torch.__version__, "threads": torch.get_num_threads(), "algorithm": "crossq"}
     if args.serve:
         print(json.dumps({"ready": True, **info}), flush=True)
-        return serve(agent, buffer)
+        return droq_torch.serve(agent, buffer, time_env_steps, time_critic_updates)
     env_ms = time_env_steps(agent, buffer, args.reps)
     critic_ms = time_critic_updates(agent, buffer, args.reps)
     print(json.dumps({**info, "renorm_warmup": args.renorm_warmup, "reps": args.reps,

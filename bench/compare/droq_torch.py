@@ -74,14 +74,19 @@ def critic_net():
         nn.Linear(HIDDEN, 1))
 
 
+def dynamics_net():
+    """Residual dynamics model f: the prediction is obs + f(cat(obs, act))."""
+    return nn.Sequential(nn.Linear(OBS + ACT, HIDDEN), nn.ReLU(),
+                         nn.Linear(HIDDEN, HIDDEN), nn.ReLU(),
+                         nn.Linear(HIDDEN, OBS))
+
+
 class DroQ:
     def __init__(self):
         self.actor = Actor()
         self.critics = nn.ModuleList([critic_net(), critic_net()])
         self.targets = copy.deepcopy(self.critics)
-        self.dynamics = nn.Sequential(nn.Linear(OBS + ACT, HIDDEN), nn.ReLU(),
-                                      nn.Linear(HIDDEN, HIDDEN), nn.ReLU(),
-                                      nn.Linear(HIDDEN, OBS))
+        self.dynamics = dynamics_net()
         self.log_alpha = torch.tensor(math.log(INIT_ALPHA), requires_grad=True)
         for p in self.targets.parameters():
             p.requires_grad_(False)
@@ -209,7 +214,9 @@ def check(agent):
     return 0 if ok else 1
 
 
-def serve(agent, buffer):
+def serve(agent, buffer, env_timer=None, critic_timer=None):
+    env_timer = env_timer or time_env_steps
+    critic_timer = critic_timer or time_critic_updates
     while True:
         line = sys.stdin.readline()
         if not line:  # EOF
@@ -220,7 +227,7 @@ def serve(agent, buffer):
         if parts[0] == "quit":
             return 0
         if parts[0] in ("env_step", "critic_update") and len(parts) == 2 and parts[1].isdigit():
-            timer = time_env_steps if parts[0] == "env_step" else time_critic_updates
+            timer = env_timer if parts[0] == "env_step" else critic_timer
             reply = {parts[0] + "_ms": timer(agent, buffer, int(parts[1]))}
         else:
             reply = {"error": "unknown command: " + line.strip()}

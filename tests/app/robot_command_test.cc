@@ -68,6 +68,28 @@ TEST(RobotCommandTest, TrainsInRealTimeAndWritesTheRunFolder) {
   EXPECT_EQ(ReadFile(dir / "metrics.csv"), metrics);
 }
 
+TEST(RobotCommandTest, CrossqTrainsInRealTimeAndAFinishedRunIsNeitherShortenedNorRetrained) {
+  Emulator e;
+  const std::filesystem::path dir = FreshDir("robot_crossq");
+  const std::string robot = "robot --port " + e.port() + " --auto-reset";
+  const CommandRun run = RunAprl(robot + " --steps 80 --out " + dir.string() +
+                                 " --local-port 0 --host 127.0.0.1 --set agent.algorithm=crossq"
+                                 " --set crossq.batch_size=32 --set agent.replay_capacity=1000"
+                                 " --set train.start_training=40 --set train.log_every=40"
+                                 " --set train.checkpoint_every=40");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(ReadFile(dir / "final" / "critics.safetensors"), HasSubstr("critic0.1.renorm.running_var"));
+  EXPECT_THAT(ReadFile(dir / "config.toml"), HasSubstr("algorithm = 'crossq'"));
+  const std::string summary = ReadFile(dir / "summary.json");
+  const CommandRun shorter = RunAprl(robot + " --resume " + dir.string() + " --steps 40");
+  EXPECT_EQ(shorter.exit_code, 2);
+  EXPECT_THAT(shorter.err, HasSubstr("--steps 40 is below the run's train.steps (80)"));
+  const CommandRun again = RunAprl(robot + " --resume " + dir.string());
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_THAT(again.out, HasSubstr("run complete at step 80"));
+  EXPECT_EQ(ReadFile(dir / "summary.json"), summary);
+}
+
 TEST(RobotCommandTest, WithoutAutoResetTheOperatorIsAskedAndEndOfInputStops) {
   Emulator e;
   const std::filesystem::path dir = FreshDir("robot_operator");
