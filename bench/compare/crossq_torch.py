@@ -200,16 +200,6 @@ def time_env_steps(agent, buffer, k):
     return times
 
 
-def time_critic_updates(agent, buffer, k):
-    times = []
-    for _ in range(k):
-        batch = sample(buffer, BATCH)
-        t0 = time.perf_counter()
-        agent.critic_step(*batch)
-        times.append((time.perf_counter() - t0) * 1e3)
-    return times
-
-
 def brn_self_test():
     """Numerical checks of BatchRenorm1d against the formulas; returns a dict of failures (empty: ok)."""
     failures = {}
@@ -336,9 +326,9 @@ def main():
     info = {"torch_version": torch.__version__, "threads": torch.get_num_threads(), "algorithm": "crossq"}
     if args.serve:
         print(json.dumps({"ready": True, **info}), flush=True)
-        return droq_torch.serve(agent, buffer, time_env_steps, time_critic_updates)
+        return droq_torch.serve(agent, buffer, time_env_steps, droq_torch.time_critic_updates)
     env_ms = time_env_steps(agent, buffer, args.reps)
-    critic_ms = time_critic_updates(agent, buffer, args.reps)
+    critic_ms = droq_torch.time_critic_updates(agent, buffer, args.reps)
     print(json.dumps({**info, "renorm_warmup": args.renorm_warmup, "reps": args.reps,
                       "env_step_ms": {"median": statistics.median(env_ms), "times": env_ms},
                       "critic_update_ms": {"median": statistics.median(critic_ms), "times": critic_ms}}),

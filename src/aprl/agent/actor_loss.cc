@@ -2,9 +2,9 @@
 
 namespace aprl {
 
-float ActorLoss::Gradients(Actor& actor, NormMode mode, const ConstMatrixRef& obs, const Eigen::MatrixXf& noise,
-                           float alpha, const ActionValueGradient& critics, const ActionPenalty* penalty,
-                           UpdateInfo& info) {
+float ActorLoss::Gradients(Actor& actor, NormMode mode, const ConstMatrixRef& obs,
+                           const Eigen::MatrixXf& noise, float alpha, const ActionValueGradient& critics,
+                           const ActionPenalty* penalty, UpdateInfo& info) {
   const Eigen::Index b = obs.cols();
   const float inv_b = 1.0f / static_cast<float>(b);
   sample_.noise = noise;

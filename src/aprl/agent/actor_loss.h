@@ -2,9 +2,8 @@
 // the critics and α frozen, and its gradients in the actor's parameters; the learner steps the actor.
 #pragma once
 
-#include <functional>
-
 #include <Eigen/Core>
+#include <functional>
 
 #include "aprl/agent/action_penalty.h"
 #include "aprl/agent/actor.h"
@@ -14,8 +13,9 @@ namespace aprl {
 
 // The critics as the actor's loss sees them: q = mean_k Q_k(s, a) and d_action = d(scale · Σ_b q_b) / da,
 // no parameter gradients.
-using ActionValueGradient = std::function<void(const ConstMatrixRef& observation, const ConstMatrixRef& action,
-                                               float scale, Eigen::RowVectorXf& q, Eigen::MatrixXf& d_action)>;
+using ActionValueGradient =
+    std::function<void(const ConstMatrixRef& observation, const ConstMatrixRef& action, float scale,
+                       Eigen::RowVectorXf& q, Eigen::MatrixXf& d_action)>;
 
 class ActorLoss {
  public:

@@ -33,7 +33,8 @@ ActorSpec ActorSpecFor(const AgentSettings& settings) {
 
 std::unique_ptr<Agent> MakeAgent(int obs_dim, int action_dim, const AgentSettings& settings, uint64_t seed) {
   if (settings.algorithm == "droq") return std::make_unique<DroqAgent>(obs_dim, action_dim, settings, seed);
-  if (settings.algorithm == "crossq") return std::make_unique<CrossqAgent>(obs_dim, action_dim, settings, seed);
+  if (settings.algorithm == "crossq")
+    return std::make_unique<CrossqAgent>(obs_dim, action_dim, settings, seed);
   // The config schema admits only these; a caller that built settings by hand gets told.
   throw std::invalid_argument("agent.algorithm '" + settings.algorithm + "' is not a learner (droq, crossq)");
 }

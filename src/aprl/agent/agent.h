@@ -69,6 +69,9 @@ class Agent {
   virtual int batch_size() const = 0;
   // Critic steps per environment step (the update-to-data ratio of the network-reset interval).
   virtual int utd() const = 0;
+  // Updates (environment steps) per actor step: 1 when every update steps the actor; the span over which
+  // a benchmark averages an update's cost.
+  virtual int updates_per_actor_step() const = 0;
   // One critic step on batch_size() transitions with a' already drawn: the unit in which the learners'
   // costs are compared (`aprl bench`). Returns the critic loss.
   virtual float CriticUpdate(const ConstMatrixRef& observation, const ConstMatrixRef& action,

@@ -52,8 +52,8 @@ struct AgentSettings {
   double discount = 0.99;                         // γ
   double init_temperature = 0.1;                  // α at the start and after a reset
   double target_entropy = -12.0;                  // entropy the temperature steers towards
-  int replay_capacity = 200000;  // transitions kept; the oldest are overwritten beyond this
-  int threads = 2;               // worker threads (the critics of the ensemble run in parallel)
+  int replay_capacity = 200000;                   // transitions kept; the oldest are overwritten beyond this
+  int threads = 2;  // worker threads (the critics of the ensemble run in parallel)
   DroqSettings droq;
   CrossqSettings crossq;
 

@@ -12,7 +12,8 @@ constexpr char kFormat[] = "aprl-agent-1";
 
 ParameterList AllTensors(const AgentLayout& layout) {
   ParameterList all;
-  for (const auto& network : layout.networks) all.insert(all.end(), network.tensors.begin(), network.tensors.end());
+  for (const auto& network : layout.networks)
+    all.insert(all.end(), network.tensors.begin(), network.tensors.end());
   return all;
 }
 
@@ -45,7 +46,8 @@ void CheckShapes(const AgentLayout& layout, const std::map<std::string, std::str
   if (same) return;
   throw InputError(origin + ": the file holds a " + found["algorithm"] + " agent (" + Describe(found) +
                    ") but the config asks for a " + layout.shapes.at("algorithm") + " agent (" +
-                   Describe(layout.shapes) + "); load it with the learner and layer sizes it was trained with");
+                   Describe(layout.shapes) +
+                   "); load it with the learner and layer sizes it was trained with");
 }
 
 }  // namespace
@@ -90,7 +92,8 @@ void SaveAgentState(Agent& agent, const std::filesystem::path& path) {
     metadata["adam_steps/" + p.front()->name] = std::to_string(adam->steps());
   }
   for (const auto& [name, rng] : layout.generators) metadata["rng/" + name] = RngStateText(rng->state());
-  for (const auto& counter : layout.counters) metadata["count/" + counter.name] = std::to_string(counter.get());
+  for (const auto& counter : layout.counters)
+    metadata["count/" + counter.name] = std::to_string(counter.get());
   SaveSafetensors(path, tensors, metadata);
 }
 

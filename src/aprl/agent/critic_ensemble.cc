@@ -16,7 +16,8 @@ MlpSpec CriticSpec(int obs_dim, int action_dim, const DroqSettings& s) {
 
 }  // namespace
 
-CriticEnsemble::Member::Member(const MlpSpec& spec, int index, const AdamSettings& adam_settings, uint64_t seed)
+CriticEnsemble::Member::Member(const MlpSpec& spec, int index, const AdamSettings& adam_settings,
+                               uint64_t seed)
     : critic(spec, "critic" + std::to_string(index)),
       target(spec, "target_critic" + std::to_string(index)),
       adam(critic.parameters(), adam_settings),
@@ -79,9 +80,11 @@ float CriticEnsemble::Gradients(const ConstMatrixRef& observation, const ConstMa
 #pragma omp single
     {
       min_target_ = members_[0]->target_workspace.output;
-      for (int k = 1; k < members; ++k) min_target_ = min_target_.cwiseMin(members_[k]->target_workspace.output);
+      for (int k = 1; k < members; ++k)
+        min_target_ = min_target_.cwiseMin(members_[k]->target_workspace.output);
       y_ = target.reward.array() +
-           discount_ * target.mask.array() * (min_target_.array() - target.temperature * target.next_log_prob.array());
+           discount_ * target.mask.array() *
+               (min_target_.array() - target.temperature * target.next_log_prob.array());
     }
 #pragma omp for schedule(static, 1)
     for (int k = 0; k < members; ++k) {
@@ -106,7 +109,8 @@ void CriticEnsemble::ApplyGradients() {
   const int members = size();
   // The clip acts on the norm over the whole ensemble, as one optimizer over all members would.
   last_gradient_norm_ = GlobalGradientNorm(all_parameters_);
-  const float factor = grad_clip_ > 0 && last_gradient_norm_ > grad_clip_ ? grad_clip_ / last_gradient_norm_ : 1.0f;
+  const float factor =
+      grad_clip_ > 0 && last_gradient_norm_ > grad_clip_ ? grad_clip_ / last_gradient_norm_ : 1.0f;
 #pragma omp parallel for num_threads(threads_) schedule(static, 1)
   for (int k = 0; k < members; ++k) {
     Member& m = *members_[k];
@@ -116,8 +120,9 @@ void CriticEnsemble::ApplyGradients() {
   }
 }
 
-void CriticEnsemble::MeanValueAndActionGradient(const ConstMatrixRef& observation, const ConstMatrixRef& action,
-                                                float scale, Eigen::RowVectorXf& q, Eigen::MatrixXf& d_action) {
+void CriticEnsemble::MeanValueAndActionGradient(const ConstMatrixRef& observation,
+                                                const ConstMatrixRef& action, float scale,
+                                                Eigen::RowVectorXf& q, Eigen::MatrixXf& d_action) {
   StackInputs(observation, action, input_);
   const int members = size();
 #pragma omp parallel for num_threads(threads_) schedule(static, 1)

@@ -2,10 +2,9 @@
 // target copies with Polyak averaging, one Adam each; the members run in parallel, one per thread.
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "aprl/agent/agent_settings.h"
 #include "aprl/agent/critic_target.h"
@@ -23,15 +22,17 @@ class CriticEnsemble {
   void Reinitialize(Rng& init_rng);
   // One critic step: y = r + γ m (min_k Q'_k(s', a') − α log π(a'|s')); L = mean_{k,b} (Q_k(s, a) − y)²;
   // global-norm clip, Adam, then Polyak on the targets. Returns L.
-  float Update(const ConstMatrixRef& observation, const ConstMatrixRef& action, const CriticTargetInputs& target);
+  float Update(const ConstMatrixRef& observation, const ConstMatrixRef& action,
+               const CriticTargetInputs& target);
   // The loss of Update with every critic's parameter gradients, no step.
-  float Gradients(const ConstMatrixRef& observation, const ConstMatrixRef& action, const CriticTargetInputs& target);
+  float Gradients(const ConstMatrixRef& observation, const ConstMatrixRef& action,
+                  const CriticTargetInputs& target);
   // Clip by the ensemble's global norm, Adam on each critic, Polyak on each target.
   void ApplyGradients();
   // q = mean_k Q_k(s, a) (with dropout, as in training), and d_action = d(scale · Σ_b q_b)/da.
   // Parameter gradients are not computed.
-  void MeanValueAndActionGradient(const ConstMatrixRef& observation, const ConstMatrixRef& action, float scale,
-                                  Eigen::RowVectorXf& q, Eigen::MatrixXf& d_action);
+  void MeanValueAndActionGradient(const ConstMatrixRef& observation, const ConstMatrixRef& action,
+                                  float scale, Eigen::RowVectorXf& q, Eigen::MatrixXf& d_action);
 
   int size() const { return static_cast<int>(members_.size()); }
   Mlp& critic(int k) { return members_[k]->critic; }
@@ -53,7 +54,8 @@ class CriticEnsemble {
     Eigen::MatrixXf d_q;
     double squared_error = 0;
   };
-  void StackInputs(const ConstMatrixRef& observation, const ConstMatrixRef& action, Eigen::MatrixXf& input) const;
+  void StackInputs(const ConstMatrixRef& observation, const ConstMatrixRef& action,
+                   Eigen::MatrixXf& input) const;
 
   int obs_dim_, action_dim_, threads_;
   float discount_, tau_, grad_clip_;

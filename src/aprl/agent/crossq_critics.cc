@@ -77,8 +77,9 @@ float CrossqCritics::Gradients(const ConstMatrixRef& observation, const ConstMat
       min_next_ = members_[0]->workspace.output.rightCols(batch);
       for (int k = 1; k < members; ++k)
         min_next_ = min_next_.cwiseMin(members_[k]->workspace.output.rightCols(batch));
-      y_ = target.reward.array() +
-           discount_ * target.mask.array() * (min_next_.array() - target.temperature * target.next_log_prob.array());
+      y_ =
+          target.reward.array() + discount_ * target.mask.array() *
+                                      (min_next_.array() - target.temperature * target.next_log_prob.array());
     }
 #pragma omp for schedule(static, 1)
     for (int k = 0; k < members; ++k) {
@@ -112,8 +113,9 @@ void CrossqCritics::ApplyGradients() {
   }
 }
 
-void CrossqCritics::MeanValueAndActionGradient(const ConstMatrixRef& observation, const ConstMatrixRef& action,
-                                               float scale, Eigen::RowVectorXf& q, Eigen::MatrixXf& d_action) {
+void CrossqCritics::MeanValueAndActionGradient(const ConstMatrixRef& observation,
+                                               const ConstMatrixRef& action, float scale,
+                                               Eigen::RowVectorXf& q, Eigen::MatrixXf& d_action) {
   value_input_.resize(obs_dim_ + action_dim_, observation.cols());
   value_input_.topRows(obs_dim_) = observation;
   value_input_.bottomRows(action_dim_) = action;

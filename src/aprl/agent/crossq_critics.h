@@ -2,10 +2,9 @@
 // Linear, no target networks, one Adam each; every step is one joint pass over [(s, a); (s', a')].
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "aprl/agent/agent_settings.h"
 #include "aprl/agent/critic_ensemble.h"
@@ -37,8 +36,8 @@ class CrossqCritics {
   void ApplyGradients();
   // q = mean_k Q_k(s, a) with the running statistics (the critics frozen, as the actor's loss sees them),
   // and d_action = d(scale · Σ_b q_b)/da. Parameter gradients are not computed.
-  void MeanValueAndActionGradient(const ConstMatrixRef& observation, const ConstMatrixRef& action, float scale,
-                                  Eigen::RowVectorXf& q, Eigen::MatrixXf& d_action);
+  void MeanValueAndActionGradient(const ConstMatrixRef& observation, const ConstMatrixRef& action,
+                                  float scale, Eigen::RowVectorXf& q, Eigen::MatrixXf& d_action);
 
   int size() const { return static_cast<int>(members_.size()); }
   Mlp& critic(int k) { return members_[k]->critic; }

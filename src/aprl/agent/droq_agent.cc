@@ -7,18 +7,8 @@
 namespace aprl {
 
 DroqAgent::DroqAgent(int obs_dim, int action_dim, const AgentSettings& settings, uint64_t seed)
-    : settings_(settings),
-      obs_dim_(obs_dim),
-      action_dim_(action_dim),
-      init_rng_(seed, "init"),
-      actor_rng_(seed, "actor"),
-      explore_rng_(seed, "explore"),
-      actor_(obs_dim, action_dim, DroqActorSpec(settings.droq)),
+    : SacAgent(obs_dim, action_dim, settings, settings.droq.common, DroqActorSpec(settings.droq), seed),
       critics_(obs_dim, action_dim, settings, seed),
-      dynamics_(obs_dim, action_dim, settings),
-      temperature_(static_cast<float>(settings.init_temperature), static_cast<float>(settings.target_entropy),
-                   static_cast<float>(settings.droq.common.temperature_lr),
-                   static_cast<float>(settings.droq.common.adam_beta1)),
       next_samples_(settings.droq.common.utd),
       slice_workspaces_(settings.threads) {
   Reinitialize();
@@ -85,66 +75,35 @@ UpdateInfo DroqAgent::Update(const TransitionBatch& batch, const ActionPenalty* 
   info.q_mean = critics_.last_q_mean();
   info.critic_gradient_norm = critics_.last_gradient_norm();
 
-  UpdateActorAndTemperature(batch.observation.middleCols((slices - 1) * b, b), penalty, info);
+  UpdateActorAndTemperature(NormMode::kEval, batch.observation.middleCols((slices - 1) * b, b), Critics(),
+                            penalty, info);
   return info;
+}
+
+ActionValueGradient DroqAgent::Critics() {
+  return [this](const ConstMatrixRef& o, const ConstMatrixRef& a, float scale, Eigen::RowVectorXf& q,
+                Eigen::MatrixXf& d_action) { critics_.MeanValueAndActionGradient(o, a, scale, q, d_action); };
 }
 
 float DroqAgent::ActorGradients(const ConstMatrixRef& obs, const Eigen::MatrixXf& noise,
                                 const ActionPenalty* penalty, UpdateInfo& info) {
-  return actor_loss_.Gradients(
-      actor_, NormMode::kEval, obs, noise, temperature_.value(),
-      [this](const ConstMatrixRef& o, const ConstMatrixRef& a, float scale, Eigen::RowVectorXf& q,
-             Eigen::MatrixXf& d_action) { critics_.MeanValueAndActionGradient(o, a, scale, q, d_action); },
-      penalty, info);
-}
-
-void DroqAgent::UpdateActorAndTemperature(const ConstMatrixRef& obs, const ActionPenalty* penalty,
-                                          UpdateInfo& info) {
-  noise_.resize(action_dim_, obs.cols());
-  actor_rng_.FillNormal(noise_.data(), static_cast<int>(noise_.size()));
-  ActorGradients(obs, noise_, penalty, info);
-  actor_.Step(actor_loss_.workspace());
-  // The entropy is that of the pre-update actor's samples, as in the released code.
-  info.temperature_loss = temperature_.Update(info.entropy);
-  info.temperature = temperature_.value();
-  info.actor_steps = 1;
-}
-
-Eigen::VectorXf DroqAgent::SampleAction(const Eigen::VectorXf& observation) {
-  return actor_.SampleAction(observation, explore_rng_, act_workspace_, act_sample_);
-}
-
-Eigen::VectorXf DroqAgent::DeterministicAction(const Eigen::VectorXf& observation) {
-  return actor_.DeterministicAction(observation, act_workspace_).col(0);
+  return actor_loss_.Gradients(actor_, NormMode::kEval, obs, noise, temperature_.value(), Critics(), penalty,
+                               info);
 }
 
 AgentLayout DroqAgent::Layout() {
-  AgentLayout layout;
   ParameterList critics, targets;
+  std::vector<Adam*> optimizers;
   for (int k = 0; k < critics_.size(); ++k) {
     const ParameterList& c = critics_.critic(k).parameters();
     const ParameterList& t = critics_.target(k).parameters();
     critics.insert(critics.end(), c.begin(), c.end());
     targets.insert(targets.end(), t.begin(), t.end());
-    layout.optimizers.push_back(&critics_.optimizer(k));
+    optimizers.push_back(&critics_.optimizer(k));
   }
-  layout.networks = {{"actor", actor_.network().parameters()},
-                     {"critics", critics},
-                     {"target_critics", targets},
-                     {"dynamics", dynamics_.network().parameters()},
-                     {"temperature", {&temperature_.log_alpha()}}};
-  layout.optimizers.insert(layout.optimizers.begin(), &actor_.optimizer());
-  layout.optimizers.push_back(&dynamics_.optimizer());
-  layout.optimizers.push_back(&temperature_.optimizer());
-  layout.generators = {{"init", &init_rng_}, {"actor", &actor_rng_}, {"explore", &explore_rng_}};
+  AgentLayout layout = SharedLayout("droq", {{"critics", critics}, {"target_critics", targets}}, optimizers);
   for (int k = 0; k < critics_.size(); ++k)
     layout.generators.emplace_back("critic_dropout" + std::to_string(k), &critics_.dropout_rng(k));
-  const LearnerSettings& s = settings_.droq.common;
-  layout.shapes = {{"algorithm", "droq"},
-                   {"actor_hidden", Widths(s.actor_hidden)},
-                   {"critic_hidden", Widths(s.critic_hidden)},
-                   {"dynamics_hidden", Widths(settings_.dynamics_hidden)},
-                   {"num_critics", std::to_string(settings_.num_critics)}};
   return layout;
 }
 

@@ -5,8 +5,9 @@ namespace aprl {
 DynamicsModel::DynamicsModel(int obs_dim, int action_dim, const AgentSettings& settings)
     : obs_dim_(obs_dim),
       action_dim_(action_dim),
-      network_(MlpSpec{.inputs = obs_dim + action_dim, .hidden = settings.dynamics_hidden, .outputs = obs_dim},
-               "dynamics"),
+      network_(
+          MlpSpec{.inputs = obs_dim + action_dim, .hidden = settings.dynamics_hidden, .outputs = obs_dim},
+          "dynamics"),
       adam_(network_.parameters(), AdamSettings{.learning_rate = static_cast<float>(settings.dynamics_lr)}) {}
 
 void DynamicsModel::Reinitialize(Rng& init_rng) {
@@ -21,7 +22,8 @@ void DynamicsModel::Forward(const ConstMatrixRef& obs, const ConstMatrixRef& act
   network_.Forward(input_, workspace_, nullptr);
 }
 
-float DynamicsModel::Update(const ConstMatrixRef& obs, const ConstMatrixRef& action, const ConstMatrixRef& next_obs) {
+float DynamicsModel::Update(const ConstMatrixRef& obs, const ConstMatrixRef& action,
+                            const ConstMatrixRef& next_obs) {
   const float loss = Gradients(obs, action, next_obs);
   adam_.Step();
   return loss;
@@ -47,7 +49,7 @@ void DynamicsModel::PredictionErrors(const ConstMatrixRef& obs, const ConstMatri
 }
 
 void DynamicsModel::PredictionResiduals(const ConstMatrixRef& obs, const ConstMatrixRef& action,
-                                       const ConstMatrixRef& next_obs, DynamicsWorkspace& ws) const {
+                                        const ConstMatrixRef& next_obs, DynamicsWorkspace& ws) const {
   ws.input.resize(obs_dim_ + action_dim_, obs.cols());
   ws.input.topRows(obs_dim_) = obs;
   ws.input.bottomRows(action_dim_) = action;

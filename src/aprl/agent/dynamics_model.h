@@ -14,7 +14,7 @@ namespace aprl {
 // The buffers of a prediction made outside the learner (the surprise signal of limits/): predictions of
 // other batch sizes then never resize the model's own training buffers, and the model stays unchanged.
 struct DynamicsWorkspace {
-  Eigen::MatrixXf input;     // [s; a] per column
+  Eigen::MatrixXf input;  // [s; a] per column
   MlpWorkspace mlp;
   Eigen::MatrixXf residual;  // ŝ' − s' per column
 };
@@ -30,8 +30,8 @@ class DynamicsModel {
   // The loss mean_{b,d} (ŝ' − s')² with its parameter gradients, no step.
   float Gradients(const ConstMatrixRef& obs, const ConstMatrixRef& action, const ConstMatrixRef& next_obs);
   // errors[b] = mean_d (ŝ'_b − s'_b)² of each transition: the surprise signal of APRL.
-  void PredictionErrors(const ConstMatrixRef& obs, const ConstMatrixRef& action, const ConstMatrixRef& next_obs,
-                        Eigen::RowVectorXf& errors);
+  void PredictionErrors(const ConstMatrixRef& obs, const ConstMatrixRef& action,
+                        const ConstMatrixRef& next_obs, Eigen::RowVectorXf& errors);
   // ws.residual = ŝ' − s' of the columns, computed in `ws` only; no allocation once `ws` has these sizes.
   void PredictionResiduals(const ConstMatrixRef& obs, const ConstMatrixRef& action,
                            const ConstMatrixRef& next_obs, DynamicsWorkspace& ws) const;

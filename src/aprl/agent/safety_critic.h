@@ -2,12 +2,11 @@
 // probability of a fall, learned from the replay buffer's masks, and the actor penalty weight · Q_safe.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "aprl/agent/action_penalty.h"
 #include "aprl/agent/actor.h"

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "aprl/agent/agent.h"
@@ -29,8 +28,8 @@ class UpdateWorkload {
       for (float& x : obs) x = static_cast<float>(rng.Normal());
       for (float& x : action) x = static_cast<float>(rng.Uniform(-1, 1));
       for (float& x : next) x = static_cast<float>(rng.Normal());
-      buffer_.Insert(obs.data(), action.data(), static_cast<float>(rng.Normal()), rng.Uniform() < 0.02 ? 0.f : 1.f,
-                     next.data());
+      buffer_.Insert(obs.data(), action.data(), static_cast<float>(rng.Normal()),
+                     rng.Uniform() < 0.02 ? 0.f : 1.f, next.data());
     }
     const int b = agent_->batch_size();
     buffer_.Sample(b, &slice_);
@@ -44,9 +43,11 @@ class UpdateWorkload {
     agent_->Update(batch_, &penalty_);
   }
 
+  Agent& agent() { return *agent_; }
+
   void CriticUpdate() {
-    const CriticTargetInputs target{slice_.next_observation, next_action_, next_log_prob_, slice_.reward,
-                                    slice_.mask, 0.1f};
+    const CriticTargetInputs target{slice_.next_observation, next_action_, next_log_prob_,
+                                    slice_.reward,           slice_.mask,  0.1f};
     agent_->CriticUpdate(slice_.observation, slice_.action, target);
   }
 
@@ -71,7 +72,8 @@ std::vector<double> Time(int repetitions, F&& f) {
 }
 
 // The twin's replies are JSON lines; the first is {"ready": true, ...}.
-std::vector<double> TwinTimes(LineProcess& twin, const std::string& command, const std::string& key, int count) {
+std::vector<double> TwinTimes(LineProcess& twin, const std::string& command, const std::string& key,
+                              int count) {
   twin.WriteLine(command + " " + std::to_string(count));
   const nlohmann::json reply = nlohmann::json::parse(twin.ReadLine());
   return reply.at(key).get<std::vector<double>>();
@@ -114,7 +116,8 @@ LearnerBenchmark RunLearner(const AgentSettings& agent, const UpdateBenchmarkSet
   if (settings.torch) {
     const std::filesystem::path script = settings.torch_folder / (agent.algorithm + "_torch.py");
     try {
-      twin = std::make_unique<LineProcess>(std::vector<std::string>{settings.python, script.string(), "--serve"});
+      twin = std::make_unique<LineProcess>(
+          std::vector<std::string>{settings.python, script.string(), "--serve"});
       const nlohmann::json ready = nlohmann::json::parse(twin->ReadLine());
       result.torch_version = ready.value("torch_version", "");
       result.torch_threads = ready.value("threads", 0);
@@ -125,10 +128,9 @@ LearnerBenchmark RunLearner(const AgentSettings& agent, const UpdateBenchmarkSet
   }
 
   const int per_round = std::max(1, settings.repetitions / settings.rounds);
-  // A timed sample of an environment step is the mean over the steps that hold one actor step: CrossQ's
-  // actor steps every policy_delay critic steps, so at utd 1 a sample of three steps holds one (the twin's).
-  const int steps =
-      agent.algorithm == "crossq" ? std::max(1, agent.crossq.policy_delay / agent.crossq.common.utd) : 1;
+  // A timed sample of an environment step is the mean over the steps that hold one actor step (CrossQ's
+  // policy delay: three at utd 1, as its twin times them).
+  const int steps = workloads.front()->agent().updates_per_actor_step();
   std::vector<std::vector<double>> env(workloads.size()), critic(workloads.size());
   std::vector<double> torch_env, torch_critic;
   for (int round = 0; round < settings.rounds; ++round) {
@@ -141,10 +143,11 @@ LearnerBenchmark RunLearner(const AgentSettings& agent, const UpdateBenchmarkSet
     }
     if (twin) {
       for (double t : TwinTimes(*twin, "env_step", "env_step_ms", per_round)) torch_env.push_back(t);
-      for (double t : TwinTimes(*twin, "critic_update", "critic_update_ms", per_round)) torch_critic.push_back(t);
+      for (double t : TwinTimes(*twin, "critic_update", "critic_update_ms", per_round))
+        torch_critic.push_back(t);
     }
-    progress(agent.algorithm + ": round " + std::to_string(round + 1) + "/" + std::to_string(settings.rounds) +
-             " done");
+    progress(agent.algorithm + ": round " + std::to_string(round + 1) + "/" +
+             std::to_string(settings.rounds) + " done");
   }
 
   double best = 1e300;
