@@ -51,7 +51,9 @@ TEST(ActionLimitsTest, HardClipsAtLimitSoftAndNoneLeaveActionAlone) {
   EXPECT_FLOAT_EQ(hard.maxCoeff(), 0.4f);
   EXPECT_FLOAT_EQ(hard.minCoeff(), -0.4f);
   for (int j = 0; j < kNumJoints; ++j) {
-    if (std::abs(a[j]) <= 0.4f) EXPECT_EQ(hard[j], a[j]) << j;
+    if (std::abs(a[j]) <= 0.4f) {
+      EXPECT_EQ(hard[j], a[j]) << j;
+    }
   }
   EXPECT_EQ(Make("soft").Constrain(a, 0.4), a);
   EXPECT_EQ(Make("none").Constrain(a, 0.4), a);

@@ -125,7 +125,7 @@ TEST(TrainerTest, EveryMethodPresetTrainsWithEitherLearner) {
       {"reward_reg", false},   {"safety_critic", false},  {"aprl_crossq", true},
       {"no_reg_crossq", false}};
   for (const auto& [preset, uses_limit] : presets) {
-    for (const std::string algorithm : kAlgorithms) {
+    for (const std::string& algorithm : kAlgorithms) {
       const std::string name = preset + " " + algorithm;
       const auto dir = FreshDir("preset_" + preset + "_" + algorithm);
       const Config config = SmallRun(150, LoadConfig(DefaultConfigPath().parent_path() / (preset + ".toml"),
@@ -215,6 +215,8 @@ struct StateDamage {
   std::function<void(nlohmann::json&)> edit;
   std::string reason;
 };
+
+void PrintTo(const StateDamage& damage, std::ostream* os) { *os << damage.name; }
 
 class StateDamageTest : public testing::TestWithParam<StateDamage> {};
 

@@ -17,7 +17,7 @@ struct ActorSpec {
   float learning_rate = 3e-4f;
   float adam_beta1 = 0.9f;
   bool batch_renorm = false;  // CrossQ's actor
-  BatchRenormSettings renorm;
+  BatchRenormSettings renorm{};
 };
 
 class Actor {

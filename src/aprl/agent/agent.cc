@@ -9,7 +9,10 @@ namespace aprl {
 
 std::string Widths(const std::vector<int>& widths) {
   std::string s;
-  for (int w : widths) s += (s.empty() ? "" : ",") + std::to_string(w);
+  for (int w : widths) {
+    if (!s.empty()) s += ',';
+    s += std::to_string(w);
+  }
   return s;
 }
 

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -62,19 +63,22 @@ nlohmann::json ResultJson(const UpdateBenchmarkResult& result) {
   return {{"learners", learners}};
 }
 
+void PrintRow(const std::string& label, const TimingSummary& step, const TimingSummary& critic) {
+  std::printf("%-24s %12.2f %6.1f-%-7.1f %18.3f\n", label.c_str(), step.median_ms, step.p10_ms, step.p90_ms,
+              critic.median_ms);
+}
+
 void PrintLearner(const LearnerBenchmark& r) {
   std::printf("%s: one environment step of updates = %.3f GFLOP of matrix products\n", r.algorithm.c_str(),
               r.env_step_gflop);
-  std::printf("%-22s %14s %14s %18s\n", "", "env step (ms)", "p10-p90", "critic update (ms)");
+  std::printf("%-24s %12s %14s %18s\n", "", "env step (ms)", "p10-p90", "critic update (ms)");
   for (const auto& t : r.ours) {
-    std::printf("aprl, %d thread%s %*s %14.2f %6.1f-%-7.1f %18.3f\n", t.threads, t.threads == 1 ? "" : "s",
-                t.threads == 1 ? 7 : 6, "", t.env_step.median_ms, t.env_step.p10_ms, t.env_step.p90_ms,
-                t.critic_update.median_ms);
+    PrintRow("aprl, " + std::to_string(t.threads) + (t.threads == 1 ? " thread" : " threads"), t.env_step,
+             t.critic_update);
   }
   if (r.torch_env_step) {
-    std::printf("PyTorch %-6s %d thr %5s %14.2f %6.1f-%-7.1f %18.3f\n", r.torch_version.c_str(), r.torch_threads,
-                "", r.torch_env_step->median_ms, r.torch_env_step->p10_ms, r.torch_env_step->p90_ms,
-                r.torch_critic_update->median_ms);
+    PrintRow("PyTorch " + r.torch_version + ", " + std::to_string(r.torch_threads) + " thr", *r.torch_env_step,
+             *r.torch_critic_update);
   } else if (!r.torch_error.empty()) {
     std::printf("PyTorch twin: %s\n", r.torch_error.c_str());
   }

@@ -22,7 +22,7 @@ struct MlpSpec {
   float dropout = 0.0f;       // rate in every hidden block; 0 = no dropout layer
   bool layer_norm = false;    // LayerNorm in every hidden block
   bool batch_renorm = false;  // BatchRenorm on the input and after every hidden ReLU
-  BatchRenormSettings renorm;
+  BatchRenormSettings renorm{};
 };
 
 // Which statistics a forward pass normalises with (networks with batch renormalisation only).

@@ -32,7 +32,7 @@ struct ProgressFields {
   double steps_per_second = 0;       // recent rate; 0: not known yet
   double episode_return = 0;         // mean over the episodes ended in the interval; NaN when none has
   double forward_velocity = 0;       // NaN when the interval has no step yet
-  std::optional<double> soft_limit;  // A, for the methods that use it
+  std::optional<double> soft_limit{};  // A, for the methods that use it
   int64_t falls = 0;
 };
 

@@ -26,7 +26,7 @@ struct SweepRun {
   std::string method;
   int seed = 0;
   std::string state = "pending";  // as last seen by this machine: pending, running, finished, failed, stopped
-  std::optional<int> exit_code;   // of the last local attempt
+  std::optional<int> exit_code{};  // of the last local attempt
 
   std::string name() const { return method + "_s" + std::to_string(seed); }
 };
