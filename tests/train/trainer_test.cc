@@ -13,30 +13,12 @@
 #include "aprl/core/error.h"
 #include "aprl/train/run_folder.h"
 #include "testing/fresh_dir.h"
+#include "testing/small_run.h"
 
 namespace aprl {
 namespace {
 
 using ::testing::HasSubstr;
-
-// A run small enough for CI: small layers, utd 2, the released code's 5 ms physics step.
-Config SmallRun(int steps, Config c = LoadConfig({}, {})) {
-  c.train.steps = steps;
-  c.train.start_training = 100;
-  c.train.log_every = 50;
-  c.train.checkpoint_every = 100;
-  c.train.eval_seconds = 0;
-  c.agent.droq.common.utd = 2;
-  c.agent.droq.common.batch_size = 32;
-  c.agent.droq.common.actor_hidden = c.agent.droq.common.critic_hidden = c.agent.dynamics_hidden = {32, 32};
-  c.agent.crossq.common.batch_size = 32;
-  c.agent.crossq.common.actor_hidden = c.agent.crossq.common.critic_hidden = {32, 32};
-  c.agent.crossq.renorm_warmup = 20;
-  c.agent.replay_capacity = 1000;
-  c.sim.physics_dt = 0.005;
-  c.limits.growth_steps = 200;
-  return c;
-}
 
 std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -147,7 +129,10 @@ TEST(TrainerTest, EveryMethodPresetTrainsWithEitherLearner) {
 }
 
 TEST(TrainerTest, StoppedAndResumedRunEqualsUninterruptedRun) {
-  const Config config = SmallRun(300);
+  Config config = SmallRun(300);
+  // Surprise counts from the first training step and shrinks often, so the limits' trace has shrinks.
+  config.limits.surprise_start = 0;
+  config.limits.shrink_threshold = 0.5;
   std::atomic<bool> stop{false};
   const auto whole = FreshDir("whole");
   CreateRunFolder(whole, config, false);
@@ -171,6 +156,10 @@ TEST(TrainerTest, StoppedAndResumedRunEqualsUninterruptedRun) {
     EXPECT_EQ(ReadFile(whole / kFinalFolder / file), ReadFile(parts / kFinalFolder / file)) << file;
   }
   EXPECT_EQ(MetricsWithoutTiming(whole), MetricsWithoutTiming(parts));
+  EXPECT_EQ(ReadFile(whole / kLimitsFile), ReadFile(parts / kLimitsFile));
+  const std::string shrinks = ReadFile(whole / kShrinksFile);
+  EXPECT_EQ(shrinks, ReadFile(parts / kShrinksFile));
+  EXPECT_GT(std::count(shrinks.begin(), shrinks.end(), '\n'), 2);  // the header and shrinks on both sides of 130
 }
 
 TEST(TrainerTest, CorruptNewestCheckpointFallsBackToThePreviousOne) {

@@ -4,6 +4,8 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "aprl/app/commands.h"
 #include "aprl/app/config_options.h"
@@ -12,6 +14,7 @@
 #include "aprl/eval/policy_eval.h"
 #include "aprl/train/checkpoint_store.h"
 #include "aprl/train/interval_metrics.h"
+#include "aprl/train/limits_log.h"
 #include "aprl/train/metrics_writer.h"
 #include "aprl/train/run_folder.h"
 #include "aprl/train/scenario.h"
@@ -37,17 +40,16 @@ std::filesystem::path NewestCheckpoint(const std::filesystem::path& run) {
   return *latest;
 }
 
-// Copies the source's learning curve so the new run's metrics.csv continues it, when its columns are this
-// version's (a run from an older layout starts its curve at the fine-tuning).
-void CopyMetrics(const std::filesystem::path& from, const std::filesystem::path& to) {
-  if (!std::filesystem::exists(from / kMetricsFile)) return;
-  if (!MetricsWriter::HasColumns(from / kMetricsFile, IntervalMetrics::Columns())) {
-    Log((from / kMetricsFile).string() +
-        " has another column layout; the new metrics.csv starts at the fine-tuning");
+// Copies one of the source's curves (metrics.csv, limits.csv, shrinks.csv) so the new run's file continues
+// it, when its columns are this version's (a run from an older layout starts its curve at the fine-tuning).
+void CopyCurve(const std::filesystem::path& from, const std::filesystem::path& to, const char* file,
+               const std::vector<std::string>& columns) {
+  if (!std::filesystem::exists(from / file)) return;
+  if (!MetricsWriter::HasColumns(from / file, columns)) {
+    Log((from / file).string() + " has another column layout; the new " + file + " starts at the fine-tuning");
     return;
   }
-  std::filesystem::copy_file(from / kMetricsFile, to / kMetricsFile,
-                             std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(from / file, to / file, std::filesystem::copy_options::overwrite_existing);
 }
 
 }  // namespace
@@ -75,7 +77,9 @@ void AddFinetuneCommand(CLI::App& app) {
     config.train.eval_seconds = 0;  // evaluated here, before and after, with the scenario's protocol
     Trainer trainer(config, out, Log, isatty(STDERR_FILENO) != 0);
     CreateRunFolder(out, config, o->force);
-    CopyMetrics(source, out);
+    CopyCurve(source, out, kMetricsFile, IntervalMetrics::Columns());
+    CopyCurve(source, out, kLimitsFile, LimitsLog::StepColumns());
+    CopyCurve(source, out, kShrinksFile, LimitsLog::ShrinkColumns());
     const int64_t start = trainer.ContinueFrom(checkpoint);
 
     const PolicyEval before = EvaluatePolicy(config, trainer.agent(), o->scenario);

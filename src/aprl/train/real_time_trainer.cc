@@ -144,12 +144,14 @@ int64_t RealTimeTrainer::ResumeFromCheckpoint() {
     log_("resumed the learning state of " + latest->string() + " at step " + std::to_string(counters_.step));
   }
   MetricsWriter::TruncateAfter(run_dir_ / kMetricsFile, counters_.step);
+  LimitsLog::TruncateAfter(run_dir_, counters_.step);
   return counters_.step;
 }
 
 bool RealTimeTrainer::Run(const std::atomic<bool>& stop) {
   if (!metrics_writer_)
     metrics_writer_ = std::make_unique<MetricsWriter>(run_dir_ / kMetricsFile, IntervalMetrics::Columns());
+  if (!limits_log_) limits_log_ = std::make_unique<LimitsLog>(run_dir_);
   session_start_ = interval_start_ = Now();
   wall_at_session_start_ = counters_.wall_seconds;
   session_start_step_ = counters_.step;
@@ -229,6 +231,13 @@ void RealTimeTrainer::Absorb(const Transition& t) {
     const SoftLimitEvent event = soft_limit_.Observe(signal, t.fell, agent_->utd());
     update_limit_ = event.soft_limit;
     soft_limit_value_ = soft_limit_.value();
+    limits_log_->Record({.step = counters_.step + 1,
+                         .surprise = newest_error,
+                         .signal = signal,
+                         .fell = t.fell,
+                         .soft_limit = ShownLimit(config_.limits, event.soft_limit),
+                         .limit_after = ShownLimit(config_.limits, soft_limit_value_)},
+                        event);
     if (event.reset_networks) {
       agent_->Reinitialize();
       snapshot_.Publish(agent_->actor());
@@ -236,9 +245,7 @@ void RealTimeTrainer::Absorb(const Transition& t) {
     }
     counters_.shrinks = soft_limit_.shrinks();
     counters_.resets = soft_limit_.resets();
-    interval_.AddStep(t.forward_velocity, t.reward_terms,
-                      UsesSoftLimit(config_.limits) ? t.soft_limit : std::numeric_limits<double>::quiet_NaN(),
-                      t.action);
+    interval_.AddStep(t.forward_velocity, t.reward_terms, ShownLimit(config_.limits, t.soft_limit), t.action);
     lateness_ms_.push_back(t.lateness_ms);
     missed_deadlines_ = t.missed_deadlines;
     ++counters_.step;

@@ -26,6 +26,7 @@
 #include "aprl/train/checkpoint_store.h"
 #include "aprl/train/config.h"
 #include "aprl/train/interval_metrics.h"
+#include "aprl/train/limits_log.h"
 #include "aprl/train/metrics_writer.h"
 #include "aprl/train/policy_snapshot.h"
 #include "aprl/train/transition_inbox.h"
@@ -136,6 +137,7 @@ class RealTimeTrainer {
   double update_limit_ = 0;  // A of the newest step's updates (Algorithm 1 line 8)
   CheckpointStore checkpoints_;
   std::unique_ptr<MetricsWriter> metrics_writer_;
+  std::unique_ptr<LimitsLog> limits_log_;
   ProgressLine progress_;
   IntervalMetrics interval_;
   RunCounters counters_;

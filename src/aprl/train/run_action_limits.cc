@@ -1,5 +1,7 @@
 #include "aprl/train/run_action_limits.h"
 
+#include <limits>
+
 #include "aprl/robot/go1_constants.h"
 
 namespace aprl {
@@ -16,6 +18,10 @@ ActionLimits RunActionLimits(const LimitsSettings& settings, const ActionRescale
 
 bool UsesSoftLimit(const LimitsSettings& settings) {
   return settings.mode == "soft" || settings.mode == "hard";
+}
+
+double ShownLimit(const LimitsSettings& settings, double soft_limit) {
+  return UsesSoftLimit(settings) ? soft_limit : std::numeric_limits<double>::quiet_NaN();
 }
 
 double SurpriseSignal(const LimitsSettings& limits, const TrainSettings& train, const NewestTransition& t,

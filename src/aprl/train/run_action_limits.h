@@ -20,6 +20,8 @@ ActionLimits RunActionLimits(const LimitsSettings& settings, const ActionRescale
 
 // Whether the method acts through the soft limit A (soft penalty or hard clip), not a box or nothing.
 bool UsesSoftLimit(const LimitsSettings& settings);
+// A as the logs show it: `soft_limit` for the methods that use it, NaN for the others.
+double ShownLimit(const LimitsSettings& settings, double soft_limit);
 
 // The newest stored transition (s, a, s'), whether it ended in a fall, and the step it was taken at.
 struct NewestTransition {

@@ -17,8 +17,8 @@ constexpr char kFinalFormat[] = "aprl-final-1";
 constexpr char kFinalTemporary[] = ".tmp_final";
 constexpr char kFinalAside[] = ".tmp_old_final";
 
-constexpr const char* kRunFiles[] = {kRunConfigFile, kMetricsFile, kSummaryFile, "checkpoints",
-                                     kFinalFolder,   kEvalFolder,  kVideoFolder};
+constexpr const char* kRunFiles[] = {kRunConfigFile, kMetricsFile, kLimitsFile,  kShrinksFile, kSummaryFile,
+                                     "checkpoints",  kFinalFolder, kEvalFolder, kVideoFolder};
 
 bool HoldsRun(const std::filesystem::path& dir) {
   for (const char* name : kRunFiles) {

@@ -15,6 +15,8 @@ namespace aprl {
 
 inline constexpr char kRunConfigFile[] = "config.toml";
 inline constexpr char kMetricsFile[] = "metrics.csv";
+inline constexpr char kLimitsFile[] = "limits.csv";    // the soft limit's trace, a row per step (LimitsLog)
+inline constexpr char kShrinksFile[] = "shrinks.csv";  // a row per shrink
 inline constexpr char kSummaryFile[] = "summary.json";
 inline constexpr char kFinalFolder[] = "final";
 

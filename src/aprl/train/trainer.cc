@@ -61,12 +61,14 @@ int64_t Trainer::ResumeFromCheckpoint() {
                           log_);
   // Rows after the checkpoint are rewritten by this session, identically.
   MetricsWriter::TruncateAfter(run_dir_ / kMetricsFile, counters_.step);
+  LimitsLog::TruncateAfter(run_dir_, counters_.step);
   return counters_.step;
 }
 
 int64_t Trainer::ContinueFrom(const std::filesystem::path& checkpoint) {
   LoadCheckpoint(checkpoint, /*environment=*/false);
   MetricsWriter::TruncateAfter(run_dir_ / kMetricsFile, counters_.step);
+  LimitsLog::TruncateAfter(run_dir_, counters_.step);
   SaveCheckpoint();
   return counters_.step;
 }
@@ -107,6 +109,13 @@ void Trainer::Step() {
                                        agent_->dynamics(), buffer_, surprise_, &newest_error);
   interval_.AddDynamicsError(newest_error);
   const SoftLimitEvent event = soft_limit_.Observe(signal, fell, agent_->utd());
+  limits_log_->Record({.step = counters_.step + 1,
+                       .surprise = newest_error,
+                       .signal = signal,
+                       .fell = fell,
+                       .soft_limit = ShownLimit(config_.limits, event.soft_limit),
+                       .limit_after = ShownLimit(config_.limits, soft_limit_.value())},
+                      event);
   if (learning) Update(event.soft_limit);
   if (event.reset_networks) {
     agent_->Reinitialize();
@@ -117,9 +126,7 @@ void Trainer::Step() {
   counters_.shrinks = soft_limit_.shrinks();
   counters_.resets = soft_limit_.resets();
 
-  interval_.AddStep(result.diagnostics.forward_velocity, result.reward_terms,
-                    UsesSoftLimit(config_.limits) ? soft_limit : std::numeric_limits<double>::quiet_NaN(),
-                    action);
+  interval_.AddStep(result.diagnostics.forward_velocity, result.reward_terms, ShownLimit(config_.limits, soft_limit), action);
   episode_return_ += result.reward;
   ++episode_length_;
   ++counters_.step;
@@ -155,6 +162,7 @@ void Trainer::Update(double soft_limit) {
 bool Trainer::Run(const std::atomic<bool>& stop, int64_t pause_at) {
   if (!metrics_writer_)
     metrics_writer_ = std::make_unique<MetricsWriter>(run_dir_ / kMetricsFile, IntervalMetrics::Columns());
+  if (!limits_log_) limits_log_ = std::make_unique<LimitsLog>(run_dir_);
   session_start_ = interval_start_ = Now();
   wall_at_session_start_ = counters_.wall_seconds;
   rate_.Clear();

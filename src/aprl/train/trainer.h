@@ -23,6 +23,7 @@
 #include "aprl/train/config.h"
 #include "aprl/train/interval_metrics.h"
 #include "aprl/train/learner_files.h"
+#include "aprl/train/limits_log.h"
 #include "aprl/train/metrics_writer.h"
 #include "aprl/train/progress_text.h"
 
@@ -98,6 +99,7 @@ class Trainer {
   Rng warmup_rng_;
   CheckpointStore checkpoints_;
   std::unique_ptr<MetricsWriter> metrics_writer_;
+  std::unique_ptr<LimitsLog> limits_log_;
   ProgressLine progress_;
   StepRate rate_;
   IntervalMetrics interval_;
