@@ -265,6 +265,15 @@ void CompareConfigs(const std::vector<std::string>& methods, ReportData& data) {
   }
 }
 
+RunLimits ReadRunLimits(const ReportRun& run) {
+  const Config config = LoadRunConfig(run.dir);
+  RunLimits limits{.run = run,
+                   .settings = {.from_step = config.train.start_training + config.limits.surprise_start,
+                                .threshold = config.limits.shrink_threshold}};
+  limits.stats = ReadLimitsStats(run.dir / kLimitsFile, limits.settings);
+  return limits;
+}
+
 }  // namespace
 
 MeanSe MeanAndStandardError(const std::vector<double>& values) {
@@ -322,6 +331,7 @@ ReportData BuildReport(const std::vector<ReportRun>& found, const ReportSettings
     const std::vector<std::string>& skipped = training.back().metrics.skipped();
     data.warnings.insert(data.warnings.end(), skipped.begin(), skipped.end());
     data.runs.push_back(ReadRunStats(training.back(), settings));
+    if (std::filesystem::exists(run.dir / kLimitsFile)) data.limits.push_back(ReadRunLimits(run));
     if (std::find(methods.begin(), methods.end(), run.method) == methods.end()) {
       methods.push_back(run.method);
       data.method_config[run.method] = run.dir / kRunConfigFile;

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "aprl/eval/limits_stats.h"
+
 namespace aprl {
 
 struct ReportSettings {
@@ -66,8 +68,16 @@ struct ScenarioCell {
   MeanSe before_velocity, after_velocity, before_finish, after_finish;  // n = 0: no such evaluation
 };
 
+// The soft limit's trace of one training run (runs with limits.csv only).
+struct RunLimits {
+  ReportRun run;
+  LimitsStatsSettings settings;  // from the run's config
+  LimitsStats stats{};
+};
+
 struct ReportData {
   std::vector<RunStats> runs;  // training runs, by method then seed
+  std::vector<RunLimits> limits;
   std::vector<MethodRow> methods;
   std::vector<Curve> curves;
   std::vector<ScenarioCell> scenarios;

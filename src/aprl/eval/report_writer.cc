@@ -120,6 +120,50 @@ void RunTable(const ReportData& data, ReportDocument& doc) {
             rows);
 }
 
+std::string Sample(const SurpriseSample& s) {
+  if (s.steps == 0) return "-";
+  return Fixed(s.p50, 2) + " / " + Fixed(s.p99, 2) + " / " + Fixed(100 * s.above_threshold, 1) + " %";
+}
+
+// The surprise rule at work, from each run's limits.csv.
+void LimitsTables(const ReportData& data, ReportDocument& doc) {
+  if (data.limits.empty()) return;
+  doc.Heading("The soft limit's surprise");
+  doc.Paragraph(
+      "From each run's limits.csv, over the steps where the surprise counts: the surprise's median / 99th "
+      "percentile / share at or above Δ_M on calm steps, on the " +
+      std::to_string(data.limits.front().settings.before_fall_steps) +
+      " steps before a fall, and on the falls' own transitions; the shrinks that came on a fall's "
+      "transition or just before one.");
+  std::vector<std::vector<std::string>> rows;
+  for (const RunLimits& r : data.limits) {
+    const LimitsStats& s = r.stats;
+    rows.push_back({r.run.method, std::to_string(r.run.seed), Fixed(r.settings.threshold, 2),
+                    std::to_string(s.shrinks), std::to_string(s.shrinks_at_falls),
+                    std::to_string(s.shrinks_before_falls), std::to_string(s.falls), Sample(s.calm),
+                    Sample(s.before_fall), Sample(s.at_fall)});
+  }
+  doc.Table({"method", "seed", "Δ_M", "shrinks", "shrinks at a fall", "shrinks just before", "falls",
+             "surprise: calm", "before a fall", "at a fall"},
+            rows);
+  std::vector<std::vector<std::string>> bins;
+  const std::vector<LimitBin>* edges = nullptr;
+  for (const RunLimits& r : data.limits) {
+    if (r.stats.limit_bins.empty()) continue;
+    edges = &r.stats.limit_bins;
+    std::vector<std::string> row = {r.run.method, std::to_string(r.run.seed)};
+    for (const LimitBin& b : r.stats.limit_bins)
+      row.push_back(b.steps == 0 ? "-" : Fixed(b.FallsPerThousand(), 1) + " (" + std::to_string(b.steps) + ")");
+    bins.push_back(row);
+  }
+  if (edges == nullptr) return;
+  doc.Paragraph("Falls per 1 000 steps at each level of A (steps taken there in brackets).");
+  std::vector<std::string> header = {"method", "seed"};
+  for (const LimitBin& b : *edges)
+    header.push_back("A " + Fixed(b.lower, 1) + "–" + Fixed(b.upper, 1));
+  doc.Table(header, bins);
+}
+
 void ScenarioTable(const ReportData& data, ReportDocument& doc) {
   if (data.scenarios.empty()) return;
   const std::vector<std::string> methods = Methods(data);
@@ -208,6 +252,7 @@ void WriteReport(const ReportData& data, const ReportSettings& settings, const s
   }
   ScenarioTable(data, doc);
   RunTable(data, doc);
+  LimitsTables(data, doc);
   ConfigTable(data, doc);
   WriteFileAtomically(out / "report.md", doc.ToMarkdown());
   DrawFigures(groups, out, plot);
