@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "aprl/core/error.h"
 
 namespace aprl {
@@ -58,6 +60,23 @@ TEST(SoftLimitTest, ShrinksAtThresholdNotBelowAndRestartsFromPointNineA) {
   const double a_i = limit.growth_start();
   limit.Observe(5.0, false, 1);
   EXPECT_NEAR(limit.value(), 0.9 * (0.25 * 0.6 + 0.75 * a_i), 1e-15);
+}
+
+TEST(SoftLimitTest, ShrinkCooldownTurnsABurstOfSurprisesIntoOneShrinkPerCooldown) {
+  LimitsSettings s = Small();
+  SoftLimit literal(s);
+  s.shrink_cooldown = 10;
+  SoftLimit cooled(s);
+  std::vector<int> shrink_steps;
+  for (int step = 1; step <= 30; ++step) {
+    EXPECT_TRUE(literal.Observe(5.0, false, 1).shrunk) << step;  // Algorithm 1: every surprising step
+    if (cooled.Observe(5.0, false, 1).shrunk) shrink_steps.push_back(step);
+  }
+  EXPECT_EQ(shrink_steps, (std::vector<int>{11, 22}));  // i must exceed 10 since growth (re)started
+  // After a calm spell longer than the cooldown, the first surprise shrinks at once.
+  for (int step = 0; step < 12; ++step) cooled.Observe(kCalm, false, 1);
+  EXPECT_TRUE(cooled.Observe(5.0, false, 1).shrunk);
+  EXPECT_EQ(cooled.shrinks(), 3);
 }
 
 TEST(SoftLimitTest, RestartFromStartIgnoresShrinkFactor) {

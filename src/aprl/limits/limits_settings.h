@@ -32,6 +32,11 @@ struct LimitsSettings {
   // written, where surprises on consecutive steps shrink A geometrically towards 0 (an untrained model is
   // surprised at almost every step); min_restart = start keeps A at or above A_start, like the released code.
   double min_restart = 0.0;
+  // Steps of growth (Algorithm 1's i) after a shrink or a reset before a surprise may shrink A again, for the
+  // "newest" signal. 0 = Algorithm 1 as written, where every surprising step shrinks: a burst of surprising
+  // steps (measured here: 53 shrinks in 1 000 steps with 2 falls) compounds 0.9 per step and drives A to ~0.
+  // With a cooldown a burst shrinks once. Issue 16's candidate rule.
+  int shrink_cooldown = 0;
   // Environment steps of training (after train.start_training) before a surprise may shrink the limit: the
   // dynamics model's error only measures familiarity once it has learned the robot (measured here: the
   // error falls from ~25 to ~0.5 in its first ~1000 updates). The released code's ema_at_falls ignores it.

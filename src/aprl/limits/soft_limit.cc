@@ -28,6 +28,7 @@ SoftLimit::SoftLimit(const LimitsSettings& settings) : settings_(settings), grow
   Require(settings.shrink_factor > 0 && settings.shrink_factor <= 1, "shrink_factor must be in (0, 1]");
   Require(settings.shrink_threshold >= 0, "shrink_threshold must be at least 0");
   Require(settings.reset_interval >= 0, "reset_interval must be at least 0");
+  Require(settings.shrink_cooldown >= 0, "shrink_cooldown must be at least 0");
   Require(settings.min_restart >= 0 && settings.min_restart <= settings.start,
           "min_restart must be in [0, start]");
   Require(settings.error_signal == "newest" || settings.error_signal == "ema_at_falls",
@@ -57,7 +58,7 @@ SoftLimitEvent SoftLimit::Observe(double dynamics_error, bool fell, int updates_
   if (settings_.adaptive) {
     if (settings_.error_signal == "newest") {
       // ≥ as in line 10; a NaN error (a diverged model) compares false and does not shrink.
-      if (dynamics_error >= settings_.shrink_threshold) {
+      if (dynamics_error >= settings_.shrink_threshold && counter_ > settings_.shrink_cooldown) {
         Shrink(event.soft_limit);
         event.shrunk = true;
       }

@@ -23,7 +23,7 @@ struct SoftLimitEvent {
 //   1. i ← i + 1                                   (line 6)
 //   2. α ← clip(i / N, 0, 1)                       (line 7)
 //   3. A_curr ← α·A_end + (1 − α)·A_i              (line 8)   → event.soft_limit
-//   4. if adaptive and Δ ≥ Δ_M:                    (lines 9-10)
+//   4. if adaptive and Δ ≥ Δ_M (and i > shrink_cooldown, 0 by default):   (lines 9-10)
 //        i ← 0, A_i ← shrink_factor·A_curr (A_start with restart_from_start), shrinks += 1   (line 11)
 //        (A_i is floored at min_restart, 0 by default, so the default is line 11 as written)
 //   5. if ∇_M > 0 and i·rr > ∇_M:                  (lines 19-20)

@@ -142,6 +142,8 @@ void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
             "on surprise restart growth from A_start instead (released code)");
   s.AddDouble("limits.min_restart", &c.min_restart, 0.0, 1.0,
               "floor of the value growth restarts from after a shrink; 0 = Algorithm 1 as written");
+  s.AddInt("limits.shrink_cooldown", &c.shrink_cooldown, 0, std::numeric_limits<int>::max(),
+           "steps of growth after a shrink or reset before a surprise may shrink again; 0 = Algorithm 1");
   s.AddInt("limits.surprise_start", &c.surprise_start, 0, std::numeric_limits<int>::max(),
            "training steps before a surprise may shrink the limit");
   s.AddInt("limits.reset_interval", &c.reset_interval, 0, std::numeric_limits<int>::max(),
