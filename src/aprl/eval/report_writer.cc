@@ -126,7 +126,7 @@ std::string Sample(const SurpriseSample& s) {
 }
 
 // The surprise rule at work, from each run's limits.csv.
-void LimitsTables(const ReportData& data, ReportDocument& doc) {
+void SurpriseTable(const ReportData& data, ReportDocument& doc) {
   if (data.limits.empty()) return;
   doc.Heading("The soft limit's surprise");
   doc.Paragraph(
@@ -146,6 +146,10 @@ void LimitsTables(const ReportData& data, ReportDocument& doc) {
   doc.Table({"method", "seed", "Δ_M", "shrinks", "shrinks at a fall", "shrinks just before", "falls",
              "surprise: calm", "before a fall", "at a fall"},
             rows);
+}
+
+// Falls per 1 000 steps against A, for the runs whose method has A.
+void FallRateTable(const ReportData& data, ReportDocument& doc) {
   std::vector<std::vector<std::string>> bins;
   const std::vector<LimitBin>* edges = nullptr;
   for (const RunLimits& r : data.limits) {
@@ -252,7 +256,8 @@ void WriteReport(const ReportData& data, const ReportSettings& settings, const s
   }
   ScenarioTable(data, doc);
   RunTable(data, doc);
-  LimitsTables(data, doc);
+  SurpriseTable(data, doc);
+  FallRateTable(data, doc);
   ConfigTable(data, doc);
   WriteFileAtomically(out / "report.md", doc.ToMarkdown());
   DrawFigures(groups, out, plot);
