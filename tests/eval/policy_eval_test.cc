@@ -105,6 +105,28 @@ TEST(PolicyEvalTest, DriftingOffThePathPutsTheRobotBackAndTheClockKeepsRunning) 
   const PolicyEval e = Evaluate(c);
   EXPECT_GT(e.episodes[0].drifts + e.episodes[0].falls, 0);
   EXPECT_DOUBLE_EQ(e.episodes[0].seconds, 2.0);
+  // The body-frame distance is the window's mean forward velocity times its length.
+  EXPECT_NEAR(e.episodes[0].body_distance_m, e.episodes[0].forward_velocity_mps * 2.0, 1e-9);
+  EXPECT_EQ(ToJson(e)["drifts"]["mean"].get<double>(), static_cast<double>(e.episodes[0].drifts));
+}
+
+TEST(PolicyEvalTest, StraightFractionIsWorldXProgressOverBodyFrameDistance) {
+  PolicyEval e;
+  e.episodes.push_back({.progress_m = 9.0, .body_distance_m = 10.0, .drifts = 1});
+  e.episodes.push_back({.progress_m = 7.0, .body_distance_m = 10.0, .drifts = 3});
+  EXPECT_DOUBLE_EQ(e.episodes[0].straight_fraction(), 0.9);
+  EXPECT_DOUBLE_EQ(e.straight_fraction().mean, 0.8);
+  EXPECT_DOUBLE_EQ(e.drifts().mean, 2.0);
+  const nlohmann::json j = ToJson(e);
+  EXPECT_DOUBLE_EQ(j["straight_fraction"]["mean"].get<double>(), 0.8);
+  EXPECT_DOUBLE_EQ(j["episodes"][1]["straight_fraction"].get<double>(), 0.7);
+  EXPECT_THAT(Summary(e), ::testing::HasSubstr("80 % of the distance along +x, 2.0 put-backs"));
+  // A robot that did not move forwards has no fraction (null in JSON).
+  const EpisodeEval still{.progress_m = 0.01, .body_distance_m = 0.0};
+  EXPECT_TRUE(std::isnan(still.straight_fraction()));
+  PolicyEval standing;
+  standing.episodes.push_back(still);
+  EXPECT_THAT(ToJson(standing)["episodes"][0].dump(), ::testing::HasSubstr("\"straight_fraction\":null"));
 }
 
 TEST(PolicyEvalTest, ExecutesThePolicyInsideTheMethodsActionSpace) {

@@ -62,7 +62,10 @@ fs::path SyntheticRuns() {
     // reaches 0.3 m/s at row 4 (seed 0: 0.35) and row 3 (seed 1: 0.31); final rows 9, 10
     MakeRun(
         aprl, "aprl", [s](int k) { return 0.1 * k + 0.06 * s - 0.05; }, 10 + 3 * s, 600 + 60 * s);
-    AddToSummary(aprl, "eval", Evaluation(0.7 + 0.1 * s, 5));
+    nlohmann::json eval = Evaluation(0.7 + 0.1 * s, 5);
+    eval["straight_fraction"] = {{"mean", 0.9 - 0.1 * s}, {"std", 0.0}};
+    eval["drifts"] = {{"mean", 1.0 + 2 * s}, {"std", 0.0}};
+    AddToSummary(aprl, "eval", eval);
     WriteEvalResult(aprl, "ramp", Evaluation(0.5 - 0.1 * s, 8 + 2 * s));
     MakeRun(
         root / ("no_reg_s" + std::to_string(s)), "no_reg", [](int) { return 0.2; }, 50 + 10 * s, 900);
@@ -109,6 +112,9 @@ TEST_F(ReportTest, MethodTableMatchesTheSyntheticRuns) {
   EXPECT_EQ(aprl.reached, 2);
   EXPECT_NEAR(aprl.wall_minutes.mean, 10.5, 1e-9);
   EXPECT_NEAR(aprl.eval_velocity.mean, 0.75, 1e-9);
+  EXPECT_NEAR(aprl.eval_straight.mean, 0.85, 1e-9);
+  EXPECT_NEAR(aprl.eval_drifts.mean, 2.0, 1e-9);
+  EXPECT_EQ(data_->methods[1].eval_straight.n, 0);  // evaluations from before the key: no value
   EXPECT_EQ(data_->methods[1].method, "no_reg");  // the paper's order, not the alphabet
   EXPECT_EQ(data_->methods[1].reached, 0);
   EXPECT_NEAR(data_->methods[1].falls.mean, 55, 1e-9);
@@ -158,10 +164,10 @@ TEST_F(ReportTest, WritesFiguresWithOneSeriesPerMethodAndTheTables) {
   WriteReport(*data_, ReportSettings{}, out, PlotSettings{});
   const std::string md = Read(out / "report.md");
   EXPECT_THAT(
-      md, HasSubstr("| aprl | 2 | 10000 | 0.930 ± 0.030 | 0.750 ± 0.050 | 11.5 ± 1.5 | 3500 ± 500 (2/2) | "
-                    "10.5 ± 0.5 |"));
+      md, HasSubstr("| aprl | 2 | 10000 | 0.930 ± 0.030 | 0.750 ± 0.050 | 85 ± 5 | 2.0 ± 1.0 | 11.5 ± 1.5 | "
+                    "3500 ± 500 (2/2) | 10.5 ± 0.5 |"));
   EXPECT_THAT(md,
-              HasSubstr("| no_reg | 2 | 10000 | 0.200 ± 0.000 | - | 55.0 ± 5.0 | - (0/2) | 15.0 ± 0.0 |"));
+              HasSubstr("| no_reg | 2 | 10000 | 0.200 ± 0.000 | - | - | - | 55.0 ± 5.0 | - (0/2) | 15.0 ± 0.0 |"));
   EXPECT_THAT(md,
               HasSubstr("| aprl | ramp | 0.450 ± 0.050 | 0.550 ± 0.050 | 9.00 ± 1.00 | 8.00 ± 1.00 | 2 |"));
   EXPECT_THAT(md, HasSubstr("![Comparisons"));

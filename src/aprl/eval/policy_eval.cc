@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 
 #include "aprl/core/fault_injection.h"
 #include "aprl/eval/eval_environment.h"
@@ -35,6 +36,7 @@ EpisodeEval RunEpisode(const Config& config, Agent& agent, uint64_t seed) {
   EpisodeEval e;
   double velocity_sum = 0;
   Eigen::VectorXf observation = env.task.Reset();
+  const double start_x = robot.trunk_position().x();
   int64_t step = 0;
   while (step < cap && (step < window || (settings.report_finish_time && !e.finished))) {
     const StepResult result = env.Step(agent, observation);
@@ -45,7 +47,10 @@ EpisodeEval RunEpisode(const Config& config, Agent& agent, uint64_t seed) {
       e.finished = true;
       e.finish_time_s = static_cast<double>(step) * dt;
     }
-    if (step == window) e.progress_m = trunk.x();
+    if (step == window) {
+      e.progress_m = trunk.x() - start_x;
+      e.body_distance_m = velocity_sum * dt;
+    }
     const bool unstable = !robot.TakeWarnings().empty();
     const bool drifted = std::abs(trunk.y()) > settings.max_lateral_drift;
     if (result.terminated || drifted || unstable) {
@@ -68,6 +73,10 @@ nlohmann::json ToJson(const MeanStd& s) { return {{"mean", s.mean}, {"std", s.st
 
 }  // namespace
 
+double EpisodeEval::straight_fraction() const {
+  return body_distance_m > 0 ? progress_m / body_distance_m : std::numeric_limits<double>::quiet_NaN();
+}
+
 MeanStd PolicyEval::forward_velocity() const {
   return Stats(episodes, [](const EpisodeEval& e) { return e.forward_velocity_mps; });
 }
@@ -76,6 +85,12 @@ MeanStd PolicyEval::finish_time() const {
 }
 MeanStd PolicyEval::falls() const {
   return Stats(episodes, [](const EpisodeEval& e) { return static_cast<double>(e.falls); });
+}
+MeanStd PolicyEval::drifts() const {
+  return Stats(episodes, [](const EpisodeEval& e) { return static_cast<double>(e.drifts); });
+}
+MeanStd PolicyEval::straight_fraction() const {
+  return Stats(episodes, [](const EpisodeEval& e) { return e.straight_fraction(); });
 }
 
 PolicyEval EvaluatePolicy(const Config& config, Agent& agent, const std::string& scenario) {
@@ -98,6 +113,8 @@ nlohmann::json ToJson(const PolicyEval& eval) {
                         {"finished", finish ? nlohmann::json(e.finished) : nlohmann::json()},
                         {"finish_time_s", finish ? nlohmann::json(e.finish_time_s) : nlohmann::json()},
                         {"progress_m", e.progress_m},
+                        {"body_distance_m", e.body_distance_m},
+                        {"straight_fraction", e.straight_fraction()},  // NaN is written as null
                         {"falls", e.falls},
                         {"drifts", e.drifts},
                         {"sim_warnings", e.sim_warnings},
@@ -114,22 +131,25 @@ nlohmann::json ToJson(const PolicyEval& eval) {
           {"episodes", episodes},
           {"forward_velocity_mps", ToJson(eval.forward_velocity())},
           {"finish_time_s", finish ? ToJson(eval.finish_time()) : nlohmann::json()},
-          {"falls", ToJson(eval.falls())}};
+          {"falls", ToJson(eval.falls())},
+          {"drifts", ToJson(eval.drifts())},
+          {"straight_fraction", ToJson(eval.straight_fraction())}};
 }
 
 std::string Table(const PolicyEval& eval) {
   const bool finish = eval.settings.report_finish_time;
   std::string out = "scenario " + eval.scenario + "\n";
   char line[160];
-  std::snprintf(line, sizeof(line), "%-8s %14s %14s %8s %8s %10s\n", "episode", "velocity m/s",
-                finish ? "finish time s" : "", "falls", "drifts", "progress m");
+  std::snprintf(line, sizeof(line), "%-8s %14s %14s %8s %8s %10s %10s\n", "episode", "velocity m/s",
+                finish ? "finish time s" : "", "falls", "drifts", "progress m", "along +x");
   out += line;
   for (size_t k = 0; k < eval.episodes.size(); ++k) {
     const EpisodeEval& e = eval.episodes[k];
     char time[32] = "";
     if (finish) std::snprintf(time, sizeof(time), "%.2f%s", e.finish_time_s, e.finished ? "" : " (cap)");
-    std::snprintf(line, sizeof(line), "%-8zu %14.3f %14s %8lld %8lld %10.2f\n", k, e.forward_velocity_mps,
-                  time, static_cast<long long>(e.falls), static_cast<long long>(e.drifts), e.progress_m);
+    std::snprintf(line, sizeof(line), "%-8zu %14.3f %14s %8lld %8lld %10.2f %9.0f%%\n", k,
+                  e.forward_velocity_mps, time, static_cast<long long>(e.falls),
+                  static_cast<long long>(e.drifts), e.progress_m, 100 * e.straight_fraction());
     out += line;
   }
   return out + "mean ± std: " + Summary(eval) + "\n";
@@ -145,8 +165,10 @@ std::string Summary(const PolicyEval& eval) {
                   eval.settings.path_length);
     out += text;
   }
-  std::snprintf(text, sizeof(text), ", falls %.2f ± %.2f over %zu episodes", f.mean, f.std,
-                eval.episodes.size());
+  std::snprintf(text, sizeof(text), ", falls %.2f ± %.2f, %.0f %% of the distance along +x, %.1f put-backs",
+                f.mean, f.std, 100 * eval.straight_fraction().mean, eval.drifts().mean);
+  out += text;
+  std::snprintf(text, sizeof(text), " over %zu episodes", eval.episodes.size());
   return out + text;
 }
 

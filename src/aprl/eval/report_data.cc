@@ -80,6 +80,13 @@ double EvalVelocity(const nlohmann::json& eval, const std::filesystem::path& fil
   throw InputError(file.string() + ": the evaluation has no forward_velocity_mps.mean");
 }
 
+// eval[key]["mean"] when the evaluation has it as a number (older runs lack the newer keys).
+std::optional<double> EvalMean(const nlohmann::json& eval, const char* key) {
+  if (!eval.contains(key) || !eval[key].is_object() || !eval[key].contains("mean")) return std::nullopt;
+  const nlohmann::json& mean = eval[key]["mean"];
+  return mean.is_number() ? std::optional<double>(mean.get<double>()) : std::nullopt;
+}
+
 // A training run with its metrics.csv, read once for its row and its curves.
 struct TrainingRun {
   ReportRun run;
@@ -104,8 +111,12 @@ RunStats ReadRunStats(const TrainingRun& training, const ReportSettings& setting
   if (const auto summary = ReadJsonFile(run.dir / kSummaryFile)) {
     stats.falls = summary->value("falls", stats.falls);
     stats.wall_seconds = summary->value("wall_seconds", stats.wall_seconds);
-    if (summary->contains("eval"))
-      stats.eval_velocity = EvalVelocity((*summary)["eval"], run.dir / kSummaryFile);
+    if (summary->contains("eval")) {
+      const nlohmann::json& eval = (*summary)["eval"];
+      stats.eval_velocity = EvalVelocity(eval, run.dir / kSummaryFile);
+      stats.eval_straight = EvalMean(eval, "straight_fraction");
+      stats.eval_drifts = EvalMean(eval, "drifts");
+    }
   }
   return stats;
 }
@@ -113,7 +124,7 @@ RunStats ReadRunStats(const TrainingRun& training, const ReportSettings& setting
 MethodRow Aggregate(const std::string& method, const std::vector<RunStats>& runs) {
   MethodRow row;
   row.method = method;
-  std::vector<double> velocity, falls, to_target, wall, eval;
+  std::vector<double> velocity, falls, to_target, wall, eval, straight, drifts;
   for (const auto& r : runs) {
     if (r.run.method != method) continue;
     row.steps = row.runs == 0 ? r.steps : std::min(row.steps, r.steps);
@@ -123,6 +134,8 @@ MethodRow Aggregate(const std::string& method, const std::vector<RunStats>& runs
     wall.push_back(r.wall_seconds / 60);
     if (r.steps_to_target) to_target.push_back(static_cast<double>(*r.steps_to_target));
     if (r.eval_velocity) eval.push_back(*r.eval_velocity);
+    if (r.eval_straight) straight.push_back(*r.eval_straight);
+    if (r.eval_drifts) drifts.push_back(*r.eval_drifts);
   }
   row.reached = static_cast<int>(to_target.size());
   row.final_velocity = MeanAndStandardError(velocity);
@@ -130,6 +143,8 @@ MethodRow Aggregate(const std::string& method, const std::vector<RunStats>& runs
   row.steps_to_target = MeanAndStandardError(to_target);
   row.wall_minutes = MeanAndStandardError(wall);
   row.eval_velocity = MeanAndStandardError(eval);
+  row.eval_straight = MeanAndStandardError(straight);
+  row.eval_drifts = MeanAndStandardError(drifts);
   return row;
 }
 

@@ -44,12 +44,14 @@ struct RunStats {
   std::optional<int64_t> steps_to_target;  // first logged step with forward velocity ≥ the target
   double wall_seconds = 0;
   std::optional<double> eval_velocity;  // summary.json's end-of-run evaluation, m/s
+  std::optional<double> eval_straight;  // its world-x progress over body-frame distance (newer runs)
+  std::optional<double> eval_drifts;    // its lateral put-backs per episode (newer runs)
 };
 
 struct MethodRow {
   std::string method;
   int64_t steps = 0;  // the shortest run's
-  MeanSe final_velocity, falls, steps_to_target, wall_minutes, eval_velocity;
+  MeanSe final_velocity, falls, steps_to_target, wall_minutes, eval_velocity, eval_straight, eval_drifts;
   int runs = 0;
   int reached = 0;  // runs that reached the velocity target
 };

@@ -30,6 +30,11 @@ std::string PlusMinus(const MeanSe& m, int digits) {
   return Fixed(m.mean, digits) + " ± " + Fixed(m.se, digits);
 }
 
+// A share as "mean ± se" in percent, or "-".
+std::string Percent(const MeanSe& m) {
+  return PlusMinus({.mean = 100 * m.mean, .se = 100 * m.se, .n = m.n}, 0);
+}
+
 void WriteCurves(const ReportData& data, const std::filesystem::path& path) {
   std::ostringstream csv;
   csv.precision(10);
@@ -88,7 +93,9 @@ void MethodTable(const ReportData& data, const ReportSettings& settings, ReportD
   doc.Paragraph(
       "Mean ± standard error across seeds. Final velocity: mean training forward velocity over the last " +
       Fixed(100 * settings.final_fraction, 0) +
-      " % of the steps. Evaluation: the deterministic policy at the end of training (summary.json). "
+      " % of the steps. Evaluation: the deterministic policy at the end of training (summary.json); "
+      "along +x: its world-x progress as a share of its body-frame distance, put-backs: lateral drifts "
+      "per episode that put it back on the path. "
       "Steps to " +
       target +
       " m/s: first logged step whose forward velocity reaches it, over the "
@@ -96,12 +103,14 @@ void MethodTable(const ReportData& data, const ReportSettings& settings, ReportD
   std::vector<std::vector<std::string>> rows;
   for (const MethodRow& m : data.methods) {
     rows.push_back({m.method, std::to_string(m.runs), std::to_string(m.steps), PlusMinus(m.final_velocity, 3),
-                    PlusMinus(m.eval_velocity, 3), PlusMinus(m.falls, 1),
+                    PlusMinus(m.eval_velocity, 3), Percent(m.eval_straight), PlusMinus(m.eval_drifts, 1),
+                    PlusMinus(m.falls, 1),
                     PlusMinus(m.steps_to_target, 0) + " (" + std::to_string(m.reached) + "/" +
                         std::to_string(m.runs) + ")",
                     PlusMinus(m.wall_minutes, 1)});
   }
-  doc.Table({"method", "seeds", "steps", "final velocity (m/s)", "eval velocity (m/s)", "falls",
+  doc.Table({"method", "seeds", "steps", "final velocity (m/s)", "eval velocity (m/s)", "along +x (%)",
+             "put-backs", "falls",
              "steps to " + target + " m/s", "wall time (min)"},
             rows);
 }
