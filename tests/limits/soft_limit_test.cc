@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "aprl/core/error.h"
@@ -217,13 +218,61 @@ TEST(SoftLimitTest, SaveAndRestoreContinueIdentically) {
 TEST(SoftLimitTest, RestoreRefusesOtherLayouts) {
   SoftLimit limit(Small());
   std::vector<double> state = limit.SaveState();
-  EXPECT_EQ(state[0], 1.0);  // layout version first
+  EXPECT_EQ(state[0], 2.0);  // layout version first
   state[0] = 99;
   EXPECT_THROW(limit.RestoreState(state), InputError);
   state = limit.SaveState();
   state.push_back(0);
   EXPECT_THROW(limit.RestoreState(state), InputError);
   EXPECT_THROW(limit.RestoreState({}), InputError);
+}
+
+TEST(SoftLimitTest, ACheckpointOfLayoutOneStillLoadsWithoutSurpriseStatistics) {
+  SoftLimit limit(Small());
+  // version, i, A_i, ema, ema_set, shrinks, resets: what checkpoints held before threshold_z
+  limit.RestoreState({1, 3, 0.25, 0, 0, 4, 1});
+  EXPECT_EQ(limit.counter(), 3);
+  EXPECT_EQ(limit.growth_start(), 0.25);
+  EXPECT_EQ(limit.shrinks(), 4);
+  EXPECT_EQ(limit.SaveState(), (std::vector<double>{2, 3, 0.25, 0, 0, 4, 1, 0, 0, 0}));
+  EXPECT_THROW(limit.RestoreState({1, 3, 0.25, 0, 0, 4, 1, 0, 0, 0}), InputError);  // layout 1 has 7 values
+}
+
+TEST(SoftLimitTest, WithoutShrinkAtFallsOnlyASurvivedSurpriseShrinks) {
+  LimitsSettings s = Small();
+  s.shrink_at_falls = false;
+  SoftLimit limit(s);
+  EXPECT_FALSE(limit.Observe(5.0, /*fell=*/true, 1).shrunk);
+  EXPECT_TRUE(limit.Observe(5.0, /*fell=*/false, 1).shrunk);
+}
+
+TEST(SoftLimitTest, ARelativeThresholdFollowsTheSurprisesOwnDistribution) {
+  LimitsSettings s = Small();
+  s.threshold_z = 2.0;
+  s.threshold_halflife = 10;
+  SoftLimit limit(s);
+  // Until 10 steps have counted, the threshold is Δ_M (1.0); surprises of 2 and 4 all shrink.
+  for (int step = 0; step < 10; ++step) {
+    const SoftLimitEvent e = limit.Observe(step % 2 ? 4.0 : 2.0, false, 1);
+    EXPECT_EQ(e.threshold, 1.0);
+    EXPECT_TRUE(e.shrunk);
+  }
+  for (int step = 0; step < 40; ++step) limit.Observe(step % 2 ? 4.0 : 2.0, false, 1);
+  // Then the routine surprises no longer cross it, an outlier does: log 2 and log 4 alternate, so
+  // μ ≈ log √8 and σ ≈ log 2 / 2, and exp(μ + 2σ) ≈ √8 · 2 = 5.7.
+  const SoftLimitEvent routine = limit.Observe(4.0, false, 1);
+  EXPECT_NEAR(routine.threshold, std::sqrt(8.0) * 2.0, 0.6);
+  EXPECT_FALSE(routine.shrunk);
+  EXPECT_TRUE(limit.Observe(20.0, false, 1).shrunk);
+  // The statistics are part of the state.
+  SoftLimit copy(s);
+  copy.RestoreState(limit.SaveState());
+  EXPECT_EQ(copy.Observe(3.0, false, 1).threshold, limit.Observe(3.0, false, 1).threshold);
+  // Δ_M stays the floor.
+  LimitsSettings calm = s;
+  calm.shrink_threshold = 100.0;
+  SoftLimit floored(calm);
+  for (int step = 0; step < 20; ++step) EXPECT_EQ(floored.Observe(2.0, false, 1).threshold, 100.0);
 }
 
 TEST(SoftLimitTest, RejectsSettingsOutOfRange) {

@@ -41,7 +41,13 @@ TEST(LimitsLogTest, ShrinksCountTheStepsSinceThePreviousOneAcrossAResume) {
   {
     LimitsLog log(dir);
     log.Record({.step = 1, .surprise = 0.2, .signal = 0, .soft_limit = 0.35, .limit_after = 0.36}, Shrunk(false));
-    log.Record({.step = 2, .surprise = 2.0, .signal = 2.0, .fell = true, .soft_limit = 0.36, .limit_after = 0.324},
+    log.Record({.step = 2,
+                .surprise = 2.0,
+                .signal = 2.0,
+                .fell = true,
+                .soft_limit = 0.36,
+                .limit_after = 0.324,
+                .threshold = 1.5},
                Shrunk(true));
     log.Record({.step = 3, .surprise = 0.1, .signal = 0.1, .soft_limit = 0.33, .limit_after = 0.33}, Shrunk(false));
     log.Record({.step = 7, .surprise = 1.9, .signal = 1.9, .soft_limit = 0.34, .limit_after = 0.306},
@@ -56,7 +62,7 @@ TEST(LimitsLogTest, ShrinksCountTheStepsSinceThePreviousOneAcrossAResume) {
   }
   const auto steps = Rows(dir / kLimitsFile);
   ASSERT_EQ(steps.size(), 4u);  // steps 1, 2, 3 and 9
-  EXPECT_EQ(steps[1], (std::vector<double>{2, 2.0, 2.0, 1, 0.36, 1}));
+  EXPECT_EQ(steps[1], (std::vector<double>{2, 2.0, 2.0, 1.5, 1, 0.36, 1}));
   const auto shrinks = Rows(dir / kShrinksFile);
   ASSERT_EQ(shrinks.size(), 2u);
   EXPECT_EQ(shrinks[0], (std::vector<double>{2, 2.0, 2.0, 1, 0.36, 0.324, 2}));
@@ -83,9 +89,10 @@ TEST(LimitsLogTest, ATrainingRunLogsEveryStepAndEveryShrinkWithTheRuleItApplied)
     if (row[0] <= config.train.start_training) {
       EXPECT_EQ(row[2], 0.0) << row[0];
     }
-    EXPECT_EQ(row[5] == 1, row[2] >= config.limits.shrink_threshold) << row[0];
-    falls += row[3] == 1;
-    shrunk += row[5] == 1;
+    EXPECT_EQ(row[3], config.limits.shrink_threshold);
+    EXPECT_EQ(row[6] == 1, row[2] >= config.limits.shrink_threshold) << row[0];
+    falls += row[4] == 1;
+    shrunk += row[6] == 1;
   }
   const auto shrinks = Rows(dir / kShrinksFile);
   ASSERT_EQ(static_cast<int>(shrinks.size()), shrunk);
@@ -111,7 +118,7 @@ TEST(LimitsLogTest, MethodsWithoutTheSoftLimitLogTheSurpriseButNoLimit) {
   ASSERT_TRUE(trainer.Run(stop));
   const auto steps = Rows(dir / kLimitsFile);
   ASSERT_EQ(steps.size(), 150u);
-  EXPECT_TRUE(std::isnan(steps.back()[4]));
+  EXPECT_TRUE(std::isnan(steps.back()[5]));
   EXPECT_GT(steps.back()[1], 0.0);  // the model's error is still measured
   EXPECT_EQ(steps.back()[2], 0.0);
   EXPECT_TRUE(Rows(dir / kShrinksFile).empty());

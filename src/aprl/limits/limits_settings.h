@@ -37,6 +37,15 @@ struct LimitsSettings {
   // steps (measured here: 53 shrinks in 1 000 steps with 2 falls) compounds 0.9 per step and drives A to ~0.
   // With a cooldown a burst shrinks once. Issue 16's candidate rule.
   int shrink_cooldown = 0;
+  // Whether a fall's own transition may shrink A ("newest" signal). A fall is always surprising, so with false
+  // only the surprises the robot survives shrink the limit. Issue 16's candidate; true = Algorithm 1.
+  bool shrink_at_falls = true;
+  // A threshold set against the surprise's own running distribution ("newest" signal): with threshold_z > 0,
+  // a step shrinks A when its surprise reaches max(Δ_M, exp(μ + z·σ)), μ and σ the running mean and standard
+  // deviation of the log-surprise over the counted steps (exponential moving, half-life threshold_halflife
+  // steps), once threshold_halflife steps have counted (Δ_M alone before). 0 = the fixed Δ_M of the paper.
+  double threshold_z = 0.0;
+  int threshold_halflife = 2000;
   // Environment steps of training (after train.start_training) before a surprise may shrink the limit: the
   // dynamics model's error only measures familiarity once it has learned the robot (measured here: the
   // error falls from ~25 to ~0.5 in its first ~1000 updates). The released code's ema_at_falls ignores it.

@@ -11,8 +11,10 @@ namespace aprl {
 namespace {
 
 // Bumped whenever SaveState's layout changes, so an old checkpoint is refused instead of misread.
-constexpr double kStateLayoutVersion = 1;
-constexpr size_t kStateSize = 7;
+constexpr double kStateLayoutVersion = 2;
+constexpr size_t kStateSize = 10;
+// Layout 1 (before threshold_z) lacks the last three values; its checkpoints still load, with no statistics.
+constexpr size_t kStateSizeV1 = 7;
 constexpr double kEmaFactor = 0.5;  // weight of the newest error in the released code's EMA
 
 void Require(bool ok, const std::string& what) {
@@ -29,6 +31,8 @@ SoftLimit::SoftLimit(const LimitsSettings& settings) : settings_(settings), grow
   Require(settings.shrink_threshold >= 0, "shrink_threshold must be at least 0");
   Require(settings.reset_interval >= 0, "reset_interval must be at least 0");
   Require(settings.shrink_cooldown >= 0, "shrink_cooldown must be at least 0");
+  Require(settings.threshold_z >= 0, "threshold_z must be at least 0");
+  Require(settings.threshold_halflife >= 1, "threshold_halflife must be at least 1");
   Require(settings.min_restart >= 0 && settings.min_restart <= settings.start,
           "min_restart must be in [0, start]");
   Require(settings.error_signal == "newest" || settings.error_signal == "ema_at_falls",
@@ -41,6 +45,27 @@ double SoftLimit::LimitAt(int64_t i) const {
 }
 
 double SoftLimit::value() const { return LimitAt(counter_); }
+
+double SoftLimit::Threshold() const {
+  if (settings_.threshold_z <= 0 || log_count_ < settings_.threshold_halflife) return settings_.shrink_threshold;
+  return std::max(settings_.shrink_threshold,
+                  std::exp(log_mean_ + settings_.threshold_z * std::sqrt(log_variance_)));
+}
+
+void SoftLimit::AddSurprise(double dynamics_error) {
+  // 0 is "does not count yet" (SurpriseSignal); NaN (a diverged model) carries nothing either.
+  if (settings_.threshold_z <= 0 || !(dynamics_error > 0) || !std::isfinite(dynamics_error)) return;
+  const double weight = 1.0 - std::exp2(-1.0 / settings_.threshold_halflife);
+  const double x = std::log(dynamics_error);
+  if (log_count_ == 0) {
+    log_mean_ = x;
+  } else {
+    const double d = x - log_mean_;
+    log_mean_ += weight * d;
+    log_variance_ = (1.0 - weight) * (log_variance_ + weight * d * d);
+  }
+  ++log_count_;
+}
 
 void SoftLimit::Shrink(double current) {
   counter_ = 0;
@@ -55,10 +80,15 @@ SoftLimitEvent SoftLimit::Observe(double dynamics_error, bool fell, int updates_
   SoftLimitEvent event;
   ++counter_;
   event.soft_limit = LimitAt(counter_);
+  event.threshold = Threshold();
   if (settings_.adaptive) {
     if (settings_.error_signal == "newest") {
-      // ≥ as in line 10; a NaN error (a diverged model) compares false and does not shrink.
-      if (dynamics_error >= settings_.shrink_threshold && counter_ > settings_.shrink_cooldown) {
+      // ≥ as in line 10; a NaN error (a diverged model) compares false and does not shrink. The step is
+      // judged against the distribution before it, then joins it.
+      const bool surprised = dynamics_error >= event.threshold && counter_ > settings_.shrink_cooldown &&
+                             (settings_.shrink_at_falls || !fell);
+      AddSurprise(dynamics_error);
+      if (surprised) {
         Shrink(event.soft_limit);
         event.shrunk = true;
       }
@@ -84,24 +114,35 @@ SoftLimitEvent SoftLimit::Observe(double dynamics_error, bool fell, int updates_
 
 std::vector<double> SoftLimit::SaveState() const {
   // Counters stay below 2^53, so doubles hold them exactly.
-  return {
-      kStateLayoutVersion,           static_cast<double>(counter_), growth_start_, ema_, ema_set_ ? 1.0 : 0.0,
-      static_cast<double>(shrinks_), static_cast<double>(resets_)};
+  return {kStateLayoutVersion,
+          static_cast<double>(counter_),
+          growth_start_,
+          ema_,
+          ema_set_ ? 1.0 : 0.0,
+          static_cast<double>(shrinks_),
+          static_cast<double>(resets_),
+          log_mean_,
+          log_variance_,
+          static_cast<double>(log_count_)};
 }
 
 void SoftLimit::RestoreState(const std::vector<double>& state) {
-  if (state.empty() || state[0] != kStateLayoutVersion) {
+  const bool v1 = !state.empty() && state[0] == 1 && state.size() == kStateSizeV1;
+  if (state.empty() || (state[0] != kStateLayoutVersion && !v1)) {
     throw InputError("soft limit state has layout version " +
                      (state.empty() ? std::string("(none)") : std::to_string(state[0])) + ", expected " +
                      std::to_string(static_cast<int>(kStateLayoutVersion)) +
                      "; the checkpoint was written by another version of aprl");
   }
-  if (state.size() != kStateSize) {
+  if (!v1 && state.size() != kStateSize) {
     throw InputError("soft limit state has " + std::to_string(state.size()) + " values, expected " +
                      std::to_string(kStateSize) + "; the checkpoint is damaged");
   }
   const double growth_start = state[2];
   if (!(state[1] >= 0) || !(growth_start >= 0 && growth_start <= 1) || !(state[5] >= 0) || !(state[6] >= 0)) {
+    throw InputError("soft limit state holds values out of range; the checkpoint is damaged");
+  }
+  if (!v1 && (!(state[8] >= 0) || !(state[9] >= 0))) {
     throw InputError("soft limit state holds values out of range; the checkpoint is damaged");
   }
   counter_ = static_cast<int64_t>(state[1]);
@@ -110,6 +151,9 @@ void SoftLimit::RestoreState(const std::vector<double>& state) {
   ema_set_ = state[4] != 0;
   shrinks_ = static_cast<int64_t>(state[5]);
   resets_ = static_cast<int64_t>(state[6]);
+  log_mean_ = v1 ? 0 : state[7];
+  log_variance_ = v1 ? 0 : state[8];
+  log_count_ = v1 ? 0 : static_cast<int64_t>(state[9]);
 }
 
 }  // namespace aprl

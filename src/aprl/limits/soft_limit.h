@@ -16,6 +16,7 @@ struct SoftLimitEvent {
   // A_curr of Algorithm 1 line 8 for this step: the limit of this step's updates (the actor's penalty).
   // It is computed before the shrink and reset rules, exactly as in the pseudocode.
   double soft_limit = 0;
+  double threshold = 0;  // the Δ this step's surprise was compared with (Δ_M unless threshold_z > 0)
 };
 
 // One Observe call per environment step, after the step's transition is stored (Algorithm 1 line 4) and
@@ -24,6 +25,7 @@ struct SoftLimitEvent {
 //   2. α ← clip(i / N, 0, 1)                       (line 7)
 //   3. A_curr ← α·A_end + (1 − α)·A_i              (line 8)   → event.soft_limit
 //   4. if adaptive and Δ ≥ Δ_M (and i > shrink_cooldown, 0 by default):   (lines 9-10)
+//      (Δ_M: max(Δ_M, exp(μ + z·σ)) with threshold_z > 0; a fall's step skipped with shrink_at_falls false)
 //        i ← 0, A_i ← shrink_factor·A_curr (A_start with restart_from_start), shrinks += 1   (line 11)
 //        (A_i is floored at min_restart, 0 by default, so the default is line 11 as written)
 //   5. if ∇_M > 0 and i·rr > ∇_M:                  (lines 19-20)
@@ -64,6 +66,9 @@ class SoftLimit {
  private:
   // A for counter i from the current A_i (line 7-8).
   double LimitAt(int64_t i) const;
+  // The Δ a surprise is compared with now (threshold_z), and the running log-surprise statistics' update.
+  double Threshold() const;
+  void AddSurprise(double dynamics_error);
   // Restarts growth after a surprise (line 11).
   void Shrink(double current);
 
@@ -73,6 +78,9 @@ class SoftLimit {
   double ema_ = 0;       // released code's EMA of the error at falls
   bool ema_set_ = false;
   int64_t shrinks_ = 0, resets_ = 0;
+  // Running mean and variance of log-surprise for threshold_z, and how many steps they hold.
+  double log_mean_ = 0, log_variance_ = 0;
+  int64_t log_count_ = 0;
 };
 
 }  // namespace aprl

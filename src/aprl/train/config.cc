@@ -144,6 +144,12 @@ void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
               "floor of the value growth restarts from after a shrink; 0 = Algorithm 1 as written");
   s.AddInt("limits.shrink_cooldown", &c.shrink_cooldown, 0, std::numeric_limits<int>::max(),
            "steps of growth after a shrink or reset before a surprise may shrink again; 0 = Algorithm 1");
+  s.AddBool("limits.shrink_at_falls", &c.shrink_at_falls,
+            "whether a fall's own transition may shrink the limit; true = Algorithm 1");
+  s.AddDouble("limits.threshold_z", &c.threshold_z, 0.0, 100.0,
+              "shrink at max(Δ_M, exp(μ + z·σ)) of the running log-surprise; 0 = the fixed Δ_M");
+  s.AddInt("limits.threshold_halflife", &c.threshold_halflife, 1, std::numeric_limits<int>::max(),
+           "steps: half-life of the running log-surprise statistics of threshold_z");
   s.AddInt("limits.surprise_start", &c.surprise_start, 0, std::numeric_limits<int>::max(),
            "training steps before a surprise may shrink the limit");
   s.AddInt("limits.reset_interval", &c.reset_interval, 0, std::numeric_limits<int>::max(),

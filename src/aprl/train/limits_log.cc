@@ -25,7 +25,8 @@ int64_t LastStep(const std::filesystem::path& path) {
 }  // namespace
 
 const std::vector<std::string>& LimitsLog::StepColumns() {
-  static const std::vector<std::string> columns = {"step", "surprise", "signal", "fell", "soft_limit", "shrunk"};
+  static const std::vector<std::string> columns = {"step", "surprise",   "signal", "threshold",
+                                                    "fell", "soft_limit", "shrunk"};
   return columns;
 }
 
@@ -46,8 +47,8 @@ void LimitsLog::TruncateAfter(const std::filesystem::path& run_dir, int64_t step
 }
 
 void LimitsLog::Record(const LimitStep& s, const SoftLimitEvent& event) {
-  steps_.Write({static_cast<double>(s.step), s.surprise, s.signal, s.fell ? 1.0 : 0.0, s.soft_limit,
-                event.shrunk ? 1.0 : 0.0});
+  steps_.Write({static_cast<double>(s.step), s.surprise, s.signal, s.threshold, s.fell ? 1.0 : 0.0,
+                s.soft_limit, event.shrunk ? 1.0 : 0.0});
   if (!event.shrunk) return;
   shrinks_.Write({static_cast<double>(s.step), s.surprise, s.signal, s.fell ? 1.0 : 0.0, s.soft_limit,
                   s.limit_after, static_cast<double>(s.step - last_shrink_step_)});

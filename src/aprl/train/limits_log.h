@@ -1,6 +1,6 @@
 // The soft limit's trace, for studying when and why it shrinks: limits.csv has one row per environment step
-// (the newest transition's surprise, the signal the rule saw, whether the step was a fall, A of the step's
-// updates, whether it shrank), shrinks.csv one row per shrink (A before and after, steps since the previous
+// (the newest transition's surprise, the signal the rule saw and its threshold, whether the step was a fall,
+// A of the step's updates, whether it shrank), shrinks.csv one row per shrink (A before and after, steps since the previous
 // one). Both are appended and flushed row by row like metrics.csv and cut back to a checkpoint on resume.
 #pragma once
 
@@ -23,6 +23,7 @@ struct LimitStep {
   bool fell = false;      // the transition ended in a fall
   double soft_limit = 0;  // A_curr of the step's updates; NaN for methods without A
   double limit_after = 0;  // A after the step's rule (where growth restarts after a shrink)
+  double threshold = 0;    // the Δ the surprise was compared with
 };
 
 class LimitsLog {

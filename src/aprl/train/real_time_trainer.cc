@@ -236,7 +236,8 @@ void RealTimeTrainer::Absorb(const Transition& t) {
                          .signal = signal,
                          .fell = t.fell,
                          .soft_limit = ShownLimit(config_.limits, event.soft_limit),
-                         .limit_after = ShownLimit(config_.limits, soft_limit_value_)},
+                         .limit_after = ShownLimit(config_.limits, soft_limit_value_),
+                         .threshold = event.threshold},
                         event);
     if (event.reset_networks) {
       agent_->Reinitialize();

@@ -114,7 +114,8 @@ void Trainer::Step() {
                        .signal = signal,
                        .fell = fell,
                        .soft_limit = ShownLimit(config_.limits, event.soft_limit),
-                       .limit_after = ShownLimit(config_.limits, soft_limit_.value())},
+                       .limit_after = ShownLimit(config_.limits, soft_limit_.value()),
+                       .threshold = event.threshold},
                       event);
   if (learning) Update(event.soft_limit);
   if (event.reset_networks) {
