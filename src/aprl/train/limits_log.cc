@@ -1,28 +1,10 @@
 #include "aprl/train/limits_log.h"
 
-#include <fstream>
 #include <string>
 
+#include "aprl/train/metrics_table.h"
+
 namespace aprl {
-namespace {
-
-// The step of the last complete row of a CSV whose first column is the step; 0 for none.
-int64_t LastStep(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  int64_t last = 0;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (header || line.empty() || in.eof()) {  // the header, or a last line cut short (no newline)
-      header = false;
-      continue;
-    }
-    last = std::stoll(line.substr(0, line.find(',')));
-  }
-  return last;
-}
-
-}  // namespace
 
 const std::vector<std::string>& LimitsLog::StepColumns() {
   static const std::vector<std::string> columns = {"step", "surprise",   "signal", "threshold",
@@ -39,7 +21,8 @@ const std::vector<std::string>& LimitsLog::ShrinkColumns() {
 LimitsLog::LimitsLog(const std::filesystem::path& run_dir)
     : steps_(run_dir / kLimitsFile, StepColumns()),
       shrinks_(run_dir / kShrinksFile, ShrinkColumns()),
-      last_shrink_step_(LastStep(run_dir / kShrinksFile)) {}
+      last_shrink_step_(static_cast<int64_t>(
+          MetricsTable::Read(run_dir / kShrinksFile).Last("step").value_or(0))) {}
 
 void LimitsLog::TruncateAfter(const std::filesystem::path& run_dir, int64_t step) {
   MetricsWriter::TruncateAfter(run_dir / kLimitsFile, step);
