@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
@@ -20,6 +21,7 @@ class FakeRobot : public Robot {
     RobotState s;
     s.joint_position = pose;
     s.joint_torque.setConstant(1.0);
+    s.orientation = Orientation();
     return s;
   }
   RobotState Act(const JointVector& target) override {
@@ -28,12 +30,19 @@ class FakeRobot : public Robot {
     s.joint_position = target;
     s.joint_torque = 0.5 * target;
     s.body_velocity = {1.5, 0.1, 0.0};
-    s.orientation = {std::cos(roll / 2), std::sin(roll / 2), 0, 0};
+    s.orientation = Orientation();
     return s;
+  }
+  // Roll about x after yaw about z, as the task's XYZ convention composes them.
+  Eigen::Vector4d Orientation() const {
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    return {q.w(), q.x(), q.y(), q.z()};
   }
   double control_dt() const override { return 0.05; }
 
   double roll = 0;  // rad, reported by the next Act
+  double yaw = 0;   // rad, reported by the next Reset or Act
   int resets = 0;
   JointVector last_target = JointVector::Zero();
 };
@@ -172,6 +181,34 @@ TEST(Go1WalkTaskTest, RestoredStateContinuesBitForBit) {
     EXPECT_EQ(r.diagnostics.joint_target, first[i - 5].diagnostics.joint_target) << i;
   }
   EXPECT_EQ(other.SaveState(), task.SaveState());
+}
+
+TEST(Go1WalkTaskTest, AHeldHeadingIsTheOneAtReset) {
+  FakeRobot robot;
+  TaskSettings settings;
+  settings.velocity_noise_std = 0;
+  settings.hold_heading = true;
+  Go1WalkTask task(robot, settings, RewardSettings{}, 0.05, 1);
+  robot.yaw = 0.5;
+  const Eigen::VectorXf reset = task.Reset();
+  ASSERT_EQ(reset.size(), 61);
+  EXPECT_NEAR(reset[kObsHeading], 0.0, 1e-6);
+  robot.yaw = 0.8;
+  const StepResult turned = task.Step(Constant(0));
+  EXPECT_NEAR(turned.observation[kObsHeading], 0.3, 1e-6);
+
+  // The start heading is part of the saved state: a restored task measures the error from it.
+  const std::vector<double> saved = task.SaveState();
+  Go1WalkTask other(robot, settings, RewardSettings{}, 0.05, 2);
+  other.RestoreState(saved);
+  robot.yaw = 0.6;
+  EXPECT_NEAR(other.Step(Constant(0)).observation[kObsHeading], 0.1, 1e-6);
+  // A state of layout 1 (before the start yaw was saved) still loads, with a start yaw of 0.
+  std::vector<double> layout1 = saved;
+  layout1[0] = 1;
+  layout1.pop_back();
+  other.RestoreState(layout1);
+  EXPECT_NEAR(other.Step(Constant(0)).observation[kObsHeading], 0.6, 1e-6);
 }
 
 TEST(Go1WalkTaskTest, RestoreRejectsBadState) {

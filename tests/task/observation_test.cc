@@ -36,5 +36,21 @@ TEST(ObservationTest, SizeAndOrder) {
   EXPECT_FLOAT_EQ(obs[34], 0.6f);
 }
 
+TEST(ObservationTest, AHeldHeadingAppendsItsErrorAndTheYawRate) {
+  RobotState s;
+  s.gyro = {0.1, -0.2, 0.3};
+  const EulerAngles angles{0.05, -0.07, 1.2};
+  const Eigen::Vector3d velocity(0.4, -0.5, 0.6);
+  const JointVector previous = NominalPose();
+  const Eigen::VectorXf plain = BuildObservation(s, angles, velocity, previous);
+  const Eigen::VectorXf held = BuildObservation(s, angles, velocity, previous, -0.25);
+  ASSERT_EQ(held.size(), ObservationDim(true));
+  EXPECT_EQ(ObservationDim(true), 61);
+  EXPECT_EQ(ObservationDim(false), kObservationDim);
+  EXPECT_EQ(held.head(kObservationDim), plain);
+  EXPECT_FLOAT_EQ(held[kObsHeading], -0.25f);
+  EXPECT_FLOAT_EQ(held[kObsHeading + 1], 0.3f);
+}
+
 }  // namespace
 }  // namespace aprl

@@ -161,6 +161,28 @@ TEST(WalkRewardTest, YawChangeTerm) {
               1e-9);
 }
 
+TEST(WalkRewardTest, AHeldHeadingPaysTheSpeedAlongItAndScoresItsError) {
+  WalkReward reward(RewardSettings{}, kDt);
+  const RobotState s = Standing();
+  reward.Reset(s, EulerXYZ(s.orientation));
+  const Eigen::Vector3d v(1.2, 0.4, 0);
+  const double e = 0.1;  // rad, inside the 10° margin
+  const RewardTerms held = reward.Compute(s, EulerXYZ(s.orientation), v, kZeroAction, e);
+  // The body velocity turned by the heading error into the start frame: its x part is what pays.
+  const double along = 1.2 * std::cos(e) - 0.4 * std::sin(e);
+  const RewardTerms straight = ComputeOnce(s, Eigen::Vector3d(along, 0, 0), Standing());
+  EXPECT_NEAR(held.at("velocity"), straight.at("velocity"), 1e-12);
+  const double margin = 10.0 * std::numbers::pi / 180;
+  EXPECT_NEAR(held.at("yaw_change"), 4 * (0.1 + v.norm()) * YawChangeScore(e, margin), 1e-12);
+  // A robot that has drifted off its heading pays for it although it turned no further this step.
+  const RewardTerms off = reward.Compute(s, EulerXYZ(s.orientation), v, kZeroAction, -margin);
+  EXPECT_NEAR(off.at("yaw_change"), 4 * (0.1 + v.norm()) * 0.2, 1e-9);
+  // Walking straight ahead at an angle to the start heading pays less than along it.
+  const Eigen::Vector3d ahead(1.2, 0, 0);
+  EXPECT_LT(reward.Compute(s, EulerXYZ(s.orientation), ahead, kZeroAction, margin).at("velocity"),
+            reward.Compute(s, EulerXYZ(s.orientation), ahead, kZeroAction, 0.0).at("velocity"));
+}
+
 TEST(WalkRewardTest, YawChangeWindowAverages) {
   RewardSettings settings;
   settings.yaw_change_window = 2;

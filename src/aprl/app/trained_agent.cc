@@ -11,8 +11,8 @@
 namespace aprl {
 
 std::unique_ptr<Agent> LoadTrainedAgent(const std::filesystem::path& run, const Config& config) {
-  std::unique_ptr<Agent> agent =
-      MakeAgent(kObservationDim, kActionDim, config.agent, static_cast<uint64_t>(config.run.seed));
+  std::unique_ptr<Agent> agent = MakeAgent(ObservationDim(config.task.hold_heading), kActionDim, config.agent,
+                                           static_cast<uint64_t>(config.run.seed));
   if (std::filesystem::exists(run / kFinalFolder / "actor.safetensors")) {
     LoadAgentNetworks(*agent, run / kFinalFolder);
     return agent;

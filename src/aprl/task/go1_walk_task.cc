@@ -12,7 +12,8 @@ namespace aprl {
 namespace {
 
 // Bumped whenever the layout of SaveState changes, so an old checkpoint is refused instead of misread.
-constexpr double kStateLayoutVersion = 1;
+// Layout 2 appends the start yaw; layout 1 (without it) still loads, with a start yaw of 0.
+constexpr double kStateLayoutVersion = 2;
 
 void AppendJoints(const JointVector& v, std::vector<double>& out) {
   out.insert(out.end(), v.begin(), v.end());
@@ -62,6 +63,11 @@ Eigen::Vector3d Go1WalkTask::ObservedVelocity(const RobotState& state) {
   return state.body_velocity + settings_.velocity_noise_std * noise;
 }
 
+std::optional<double> Go1WalkTask::HeadingError(const EulerAngles& angles) const {
+  if (!settings_.hold_heading) return std::nullopt;
+  return WrapAngle(angles.yaw - start_yaw_);
+}
+
 Eigen::VectorXf Go1WalkTask::Reset() {
   robot_state_ = robot_.Reset(NominalPose());
   pipeline_.Reset();
@@ -70,9 +76,11 @@ Eigen::VectorXf Go1WalkTask::Reset() {
   previous_target_ = NominalPose();
   const EulerAngles angles = EulerXYZ(robot_state_.orientation);
   reward_.Reset(robot_state_, angles);
+  start_yaw_ = angles.yaw;
   episode_step_ = 0;
   started_ = true;
-  return BuildObservation(robot_state_, angles, ObservedVelocity(robot_state_), previous_target_);
+  return BuildObservation(robot_state_, angles, ObservedVelocity(robot_state_), previous_target_,
+                          HeadingError(angles));
 }
 
 StepResult Go1WalkTask::Step(const Eigen::Ref<const Eigen::VectorXf>& action) {
@@ -87,14 +95,16 @@ StepResult Go1WalkTask::Step(const Eigen::Ref<const Eigen::VectorXf>& action) {
   const Eigen::Vector3d observed_velocity = ObservedVelocity(robot_state_);
 
   StepResult result;
-  result.reward_terms = reward_.Compute(robot_state_, angles, observed_velocity, action);
+  const std::optional<double> heading_error = HeadingError(angles);
+  result.reward_terms = reward_.Compute(robot_state_, angles, observed_velocity, action, heading_error);
   result.reward = result.reward_terms.total();
   result.terminated = IsFall(angles, settings_);
   result.truncated =
       !result.terminated && settings_.max_episode_steps > 0 && episode_step_ >= settings_.max_episode_steps;
   // The action just executed, not the one before it (the released code's one-step lag is not reproduced).
   previous_target_ = command.commanded;
-  result.observation = BuildObservation(robot_state_, angles, observed_velocity, previous_target_);
+  result.observation =
+      BuildObservation(robot_state_, angles, observed_velocity, previous_target_, heading_error);
   result.diagnostics = {robot_state_.body_velocity.x(), angles.roll, angles.pitch, command.target};
   return result;
 }
@@ -113,13 +123,15 @@ std::vector<double> Go1WalkTask::SaveState() const {
   }
   out.push_back(static_cast<double>(memory.yaw_changes.size()));
   out.insert(out.end(), memory.yaw_changes.begin(), memory.yaw_changes.end());
+  out.push_back(start_yaw_);
   return out;
 }
 
 void Go1WalkTask::RestoreState(const std::vector<double>& state) {
   StateReader in(state);
-  if (in.Next() != kStateLayoutVersion) {
-    throw InputError("task state has layout version " + std::to_string(state[0]) + ", expected " +
+  const double layout = in.Next();
+  if (layout != kStateLayoutVersion && layout != 1) {
+    throw InputError("task state has layout version " + std::to_string(layout) + ", expected 1 or " +
                      std::to_string(kStateLayoutVersion));
   }
   const bool started = in.Next() != 0.0;
@@ -141,6 +153,7 @@ void Go1WalkTask::RestoreState(const std::vector<double>& state) {
                      std::to_string(reward_.yaw_change_window()));
   }
   for (int i = 0; i < num_changes; ++i) memory.yaw_changes.push_back(in.Next());
+  const double start_yaw = layout >= 2 ? in.Next() : 0.0;
   if (!in.done())
     throw InputError("task state has " + std::to_string(state.size()) + " values, more than expected");
 
@@ -149,6 +162,7 @@ void Go1WalkTask::RestoreState(const std::vector<double>& state) {
   episode_step_ = episode_step;
   pipeline_.filter().set_history(history);
   previous_target_ = previous_target;
+  start_yaw_ = start_yaw;
   reward_.set_memory(memory);
   noise_rng_.set_state(rng_state);
 }

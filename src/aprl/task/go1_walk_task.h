@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "aprl/core/random.h"
@@ -24,7 +25,7 @@ struct StepDiagnostics {
 };
 
 struct StepResult {
-  Eigen::VectorXf observation;  // kObservationDim values, after the step
+  Eigen::VectorXf observation;  // ObservationDim(task.hold_heading) values, after the step
   double reward = 0;            // sum of reward_terms
   RewardTerms reward_terms;     // named as kRewardTermNames
   bool terminated = false;      // the robot fell: the episode ends with no value after it
@@ -52,12 +53,15 @@ class Go1WalkTask {
   void RestoreState(const std::vector<double>& state);
 
   int episode_step() const { return episode_step_; }
+  int observation_dim() const { return ObservationDim(settings_.hold_heading); }
   const RobotState& robot_state() const { return robot_state_; }
   double control_dt() const { return control_dt_; }
   const ActionPipeline& action_pipeline() const { return pipeline_; }
 
  private:
   Eigen::Vector3d ObservedVelocity(const RobotState& state);
+  // wrap(yaw − the episode's start yaw) when the task holds its heading; nothing otherwise.
+  std::optional<double> HeadingError(const EulerAngles& angles) const;
 
   Robot& robot_;
   const TaskSettings settings_;
@@ -69,6 +73,7 @@ class Go1WalkTask {
   int episode_step_ = 0;
   // q_cmd of the last executed action: the observation's "previous joint target".
   JointVector previous_target_ = NominalPose();
+  double start_yaw_ = 0;  // rad, the heading held with task.hold_heading
   RobotState robot_state_;
 };
 

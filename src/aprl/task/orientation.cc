@@ -17,6 +17,12 @@ EulerAngles EulerXYZ(const Eigen::Vector4d& quaternion) {
   return {-std::atan2(r(1, 2), r(2, 2)), std::asin(r(0, 2)), -std::atan2(r(0, 1), r(0, 0))};
 }
 
+double WrapAngle(double x) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  const double shifted = std::fmod(x + std::numbers::pi, two_pi);
+  return (shifted < 0.0 ? shifted + two_pi : shifted) - std::numbers::pi;
+}
+
 double UprightCosine(const Eigen::Vector4d& quaternion) {
   const double x = quaternion[1];
   const double y = quaternion[2];

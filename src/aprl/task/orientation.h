@@ -15,6 +15,9 @@ struct EulerAngles {
 // `quaternion` is w, x, y, z (body to world); it need not be normalised.
 EulerAngles EulerXYZ(const Eigen::Vector4d& quaternion);
 
+// `x` wrapped into [−π, π) the way the reward's yaw terms do (spec §4).
+double WrapAngle(double x);
+
 // The z-z element of the rotation matrix: 1 when the trunk is level, −1 upside down.
 double UprightCosine(const Eigen::Vector4d& quaternion);
 

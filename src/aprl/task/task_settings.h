@@ -5,25 +5,31 @@
 namespace aprl {
 
 struct TaskSettings {
-  double action_range = 1.0;        // fraction of the joint range around the nominal pose that a = ±1 reaches
-  double filter_cutoff_hz = 8.0;    // Butterworth low-pass cut-off at the control rate; 0 turns it off
+  double action_range = 1.0;      // fraction of the joint range around the nominal pose that a = ±1 reaches
+  double filter_cutoff_hz = 8.0;  // Butterworth low-pass cut-off at the control rate; 0 turns it off
   double velocity_noise_std = 0.05;  // m/s, Gaussian noise on the observed body velocity
-  double max_abs_roll_deg = 30.0;   // fall when |roll| exceeds this
-  double min_pitch_deg = -30.0;     // fall when pitch goes below this
-  double max_pitch_deg = 30.0;      // fall when pitch goes above this
-  int max_episode_steps = 0;        // truncate episodes after this many control steps; 0 = no limit
+  double max_abs_roll_deg = 30.0;    // fall when |roll| exceeds this
+  double min_pitch_deg = -30.0;      // fall when pitch goes below this
+  double max_pitch_deg = 30.0;       // fall when pitch goes above this
+  int max_episode_steps = 0;         // truncate episodes after this many control steps; 0 = no limit
+  // Hold the heading the episode started with: the observation gains the heading error and the yaw rate,
+  // the velocity term pays the speed along the start heading and the heading term scores the heading
+  // error. Off: the released code's forward-only task, whose target heading is always the current one.
+  bool hold_heading = false;
 };
 
 // Weights of the reward terms of spec §4; each term is reported by name in the step result.
 struct RewardSettings {
-  double target_velocity = 1.5;       // m/s, forward speed with the full velocity reward
-  double velocity_weight = 30.0;      // velocity × upright term at the target speed
-  double pose_weight = 2.0;           // pose term: -w·(0.6 - Π tolerance)
+  double target_velocity = 1.5;         // m/s, forward speed with the full velocity reward
+  double velocity_weight = 30.0;        // velocity × upright term at the target speed
+  double pose_weight = 2.0;             // pose term: -w·(0.6 - Π tolerance)
   double smooth_torque_weight = 0.005;  // -w·(|Δτ|^1.5 - 150)
-  double roll_rate_weight = 0.2;      // 0.5 - w·|ω_x|^1.4
-  double pitch_rate_weight = 0.4;     // 0.5 - w·|ω_y|^1.4
-  double yaw_change_weight = 4.0;     // w·√N·(0.1 + |v|)·h(mean yaw change over the last N steps)
-  int yaw_change_window = 1;          // N, control steps averaged by the yaw-change term
+  double roll_rate_weight = 0.2;        // 0.5 - w·|ω_x|^1.4
+  double pitch_rate_weight = 0.4;       // 0.5 - w·|ω_y|^1.4
+  double yaw_change_weight = 4.0;       // w·√N·(0.1 + |v|)·h(mean yaw change over the last N steps)
+  int yaw_change_window = 1;            // N, control steps averaged by the yaw-change term
+  // With task.hold_heading: the heading error at which the heading term has dropped to 0.2 of 1.1.
+  double heading_margin_deg = 10.0;
   // −w·‖a‖² of the policy action: the reward_reg baseline's control cost; 0 leaves the paper's reward.
   double action_cost_weight = 0.0;
 };

@@ -23,12 +23,6 @@ constexpr double kRateOffset = 0.5;
 constexpr double kPoseOffset = 0.6;
 constexpr double kYawChangeSpeedOffset = 0.1;  // m/s: heading keeping pays a little even when standing
 
-double WrapAngle(double x) {
-  const double two_pi = 2.0 * std::numbers::pi;
-  const double shifted = std::fmod(x + std::numbers::pi, two_pi);
-  return (shifted < 0.0 ? shifted + two_pi : shifted) - std::numbers::pi;
-}
-
 }  // namespace
 
 double RewardTerms::total() const { return std::accumulate(values.begin(), values.end(), 0.0); }
@@ -42,7 +36,9 @@ double RewardTerms::at(std::string_view name) const {
 
 WalkReward::WalkReward(const RewardSettings& settings, double control_dt)
     // Allowed heading drift per step: a turn of 45° per second.
-    : settings_(settings), yaw_change_margin_(std::numbers::pi / 4 * control_dt) {
+    : settings_(settings),
+      yaw_change_margin_(std::numbers::pi / 4 * control_dt),
+      heading_margin_(settings.heading_margin_deg * std::numbers::pi / 180) {
   if (settings_.yaw_change_window < 1)
     throw std::invalid_argument("reward.yaw_change_window must be at least 1");
 }
@@ -55,13 +51,17 @@ void WalkReward::Reset(const RobotState& state, const EulerAngles& angles) {
 
 RewardTerms WalkReward::Compute(const RobotState& state, const EulerAngles& angles,
                                 const Eigen::Vector3d& observed_velocity,
-                                const Eigen::Ref<const Eigen::VectorXf>& action) {
+                                const Eigen::Ref<const Eigen::VectorXf>& action,
+                                std::optional<double> heading_error) {
   RewardTerms terms;
   auto& v = terms.values;
 
-  // Speed along the heading projected on the ground, paid only in proportion to how upright the trunk is.
+  // Speed along the heading (the start one, when held) projected on the ground, paid only in proportion to
+  // how upright the trunk is.
   const double margin = std::max(settings_.target_velocity, kMinVelocityMargin);
-  const double forward = observed_velocity.x() * std::cos(angles.pitch);
+  const double e = heading_error.value_or(0.0);
+  const double along = observed_velocity.x() * std::cos(e) - observed_velocity.y() * std::sin(e);
+  const double forward = along * std::cos(angles.pitch);
   const double upright = (1.0 + UprightCosine(state.orientation)) / 2.0;
   v[0] = settings_.velocity_weight *
          NearQuadraticBound(forward, settings_.target_velocity, margin, kVelocityBoundPower) * upright *
@@ -84,8 +84,11 @@ RewardTerms WalkReward::Compute(const RobotState& state, const EulerAngles& angl
     memory_.yaw_changes.pop_front();
   const double mean_change = std::accumulate(memory_.yaw_changes.begin(), memory_.yaw_changes.end(), 0.0) /
                              static_cast<double>(memory_.yaw_changes.size());
+  // A held heading is scored by its error, which, unlike a single step's turn, a slow drift cannot hide in.
+  const double heading_score = heading_error ? YawChangeScore(std::abs(*heading_error), heading_margin_)
+                                             : YawChangeScore(mean_change, yaw_change_margin_);
   v[5] = settings_.yaw_change_weight * std::sqrt(static_cast<double>(settings_.yaw_change_window)) *
-         (kYawChangeSpeedOffset + observed_velocity.norm()) * YawChangeScore(mean_change, yaw_change_margin_);
+         (kYawChangeSpeedOffset + observed_velocity.norm()) * heading_score;
 
   // The reward_reg baseline's control cost (DESIGN.md §4), on the action as executed.
   v[6] = -settings_.action_cost_weight * action.cwiseMax(-1.0f).cwiseMin(1.0f).cast<double>().squaredNorm();

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <deque>
+#include <optional>
 #include <string_view>
 
 #include "aprl/robot/go1_constants.h"
@@ -47,9 +48,12 @@ class WalkReward {
   void Reset(const RobotState& state, const EulerAngles& angles);
   // The terms after one control step; `observed_velocity` is the noisy body velocity the agent sees and
   // `action` the policy action of the step (clipped to [−1, 1] for the action cost, as the task executes it).
+  // With a `heading_error` (wrap(yaw − start yaw), rad) the speed that pays is the one along the start
+  // heading, and the heading term scores that error instead of the last steps' yaw change.
   RewardTerms Compute(const RobotState& state, const EulerAngles& angles,
                       const Eigen::Vector3d& observed_velocity,
-                      const Eigen::Ref<const Eigen::VectorXf>& action);
+                      const Eigen::Ref<const Eigen::VectorXf>& action,
+                      std::optional<double> heading_error = std::nullopt);
 
   const RewardMemory& memory() const { return memory_; }
   void set_memory(const RewardMemory& memory) { memory_ = memory; }
@@ -58,6 +62,7 @@ class WalkReward {
  private:
   const RewardSettings settings_;
   const double yaw_change_margin_;  // rad per control step
+  const double heading_margin_;     // rad
   RewardMemory memory_;
 };
 

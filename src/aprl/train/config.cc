@@ -61,6 +61,8 @@ void AddTaskKeys(ConfigSchema& s, TaskSettings& c) {
   s.AddDouble("task.max_pitch_deg", &c.max_pitch_deg, 1.0, 180.0, "fall when pitch is above this");
   s.AddInt("task.max_episode_steps", &c.max_episode_steps, 0, std::numeric_limits<int>::max(),
            "truncate episodes after this many steps; 0 = never");
+  s.AddBool("task.hold_heading", &c.hold_heading,
+            "hold the start heading: heading error and yaw rate observed, speed paid along it");
 }
 
 void AddRewardKeys(ConfigSchema& s, RewardSettings& c) {
@@ -73,6 +75,8 @@ void AddRewardKeys(ConfigSchema& s, RewardSettings& c) {
   s.AddDouble("reward.yaw_change_weight", &c.yaw_change_weight, 0.0, 100.0, "heading-keeping term");
   s.AddInt("reward.yaw_change_window", &c.yaw_change_window, 1, 1000,
            "control steps averaged by the heading-keeping term");
+  s.AddDouble("reward.heading_margin_deg", &c.heading_margin_deg, 0.1, 180.0,
+              "with task.hold_heading: heading error at which the heading term is 0.2, degrees");
   s.AddDouble("reward.action_cost_weight", &c.action_cost_weight, 0.0, 1000.0,
               "quadratic action cost −w·‖a‖² (reward_reg preset); 0 = off");
 }
@@ -260,9 +264,17 @@ void AddRealKeys(ConfigSchema& s, RealSettings& c) {
 }
 
 // The DroQ keys that lived in [agent] before the learners had sections of their own.
-constexpr const char* kMovedDroqKeys[] = {"utd",       "batch_size",     "actor_hidden", "critic_hidden",
-                                          "actor_lr",  "critic_lr",      "temperature_lr", "tau",
-                                          "critic_dropout", "critic_layer_norm", "critic_grad_clip"};
+constexpr const char* kMovedDroqKeys[] = {"utd",
+                                          "batch_size",
+                                          "actor_hidden",
+                                          "critic_hidden",
+                                          "actor_lr",
+                                          "critic_lr",
+                                          "temperature_lr",
+                                          "tau",
+                                          "critic_dropout",
+                                          "critic_layer_norm",
+                                          "critic_grad_clip"};
 
 // A file written before the second learner (a run folder's config.toml, a user's preset) has DroQ's keys in
 // [agent] and no [droq], [crossq] or agent.algorithm: they mean DroQ's, so they move to [droq]. In a file of
@@ -288,8 +300,8 @@ void CheckLearnerOverride(const std::string& item, const std::string& key, const
   if (std::find(kAlgorithms.begin(), kAlgorithms.end(), section) == kAlgorithms.end() || section == algorithm)
     return;
   throw InputError("--set " + item + ": " + key + " is a key of the " + section +
-                   " learner, but agent.algorithm is '" + algorithm + "'; add --set agent.algorithm=" + section +
-                   " to use " + section + ", or set " + algorithm + key.substr(section.size()));
+                   " learner, but agent.algorithm is '" + algorithm + "'; add --set agent.algorithm=" +
+                   section + " to use " + section + ", or set " + algorithm + key.substr(section.size()));
 }
 
 }  // namespace
@@ -374,7 +386,8 @@ void ValidateConfig(const Config& config) {
   }
   if (config.safety.updates_per_step > config.agent.learner().utd) {
     throw InputError("safety.updates_per_step = " + std::to_string(config.safety.updates_per_step) +
-                     " exceeds " + config.agent.algorithm + ".utd = " + std::to_string(config.agent.learner().utd) +
+                     " exceeds " + config.agent.algorithm +
+                     ".utd = " + std::to_string(config.agent.learner().utd) +
                      ": the safety critic trains on the agent's batch, one slice per update; lower it");
   }
   ValidateLimits(config);

@@ -29,7 +29,7 @@ SimSettings ResolvedSim(const Config& c) {
 }  // namespace
 
 Trainer::Safety::Safety(const Config& config, uint64_t seed)
-    : critic(kObservationDim, kActionDim, config.safety, seed),
+    : critic(ObservationDim(config.task.hold_heading), kActionDim, config.safety, seed),
       penalty(&critic, static_cast<float>(config.safety.weight)) {}
 
 Trainer::Trainer(const Config& config, const std::filesystem::path& run_dir,
@@ -40,12 +40,13 @@ Trainer::Trainer(const Config& config, const std::filesystem::path& run_dir,
       robot_(ResolvedSim(config), config.robot, static_cast<uint64_t>(config.run.seed)),
       task_(robot_, config.task, config.reward, config.robot.control_dt,
             static_cast<uint64_t>(config.run.seed)),
-      agent_(MakeAgent(kObservationDim, kActionDim, config.agent, static_cast<uint64_t>(config.run.seed))),
-      buffer_(config.agent.replay_capacity, kObservationDim, kActionDim,
+      agent_(MakeAgent(ObservationDim(config.task.hold_heading), kActionDim, config.agent,
+                       static_cast<uint64_t>(config.run.seed))),
+      buffer_(config.agent.replay_capacity, ObservationDim(config.task.hold_heading), kActionDim,
               static_cast<uint64_t>(config.run.seed)),
       soft_limit_(config.limits),
       action_limits_(RunActionLimits(config.limits, task_.action_pipeline().rescale())),
-      surprise_(config.limits, kObservationDim),
+      surprise_(config.limits, ObservationDim(config.task.hold_heading)),
       warmup_rng_(static_cast<uint64_t>(config.run.seed), "warmup"),
       checkpoints_(run_dir, config.train.keep_checkpoints),
       progress_(terminal) {
@@ -127,7 +128,8 @@ void Trainer::Step() {
   counters_.shrinks = soft_limit_.shrinks();
   counters_.resets = soft_limit_.resets();
 
-  interval_.AddStep(result.diagnostics.forward_velocity, result.reward_terms, ShownLimit(config_.limits, soft_limit), action);
+  interval_.AddStep(result.diagnostics.forward_velocity, result.reward_terms,
+                    ShownLimit(config_.limits, soft_limit), action);
   episode_return_ += result.reward;
   ++episode_length_;
   ++counters_.step;
@@ -238,9 +240,10 @@ void Trainer::CheckState(const nlohmann::json& s) const {
   }
   if (s.value("real_time", false)) throw InputError("a checkpoint of `aprl robot`, not of `aprl train`");
   const size_t observation = s.at("observation").size();
-  if (observation != static_cast<size_t>(kObservationDim)) {
+  const int expected = ObservationDim(config_.task.hold_heading);
+  if (observation != static_cast<size_t>(expected)) {
     throw InputError("the observation has " + std::to_string(observation) + " values, this task has " +
-                     std::to_string(kObservationDim));
+                     std::to_string(expected) + " (task.hold_heading adds 2)");
   }
 }
 
