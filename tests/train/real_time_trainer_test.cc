@@ -195,6 +195,49 @@ TEST(RealTimeTrainerTest, TheRemotesPauseHoldsCollectionAndTrainingGoesOnWithout
   EXPECT_THAT(log, ::testing::Contains(HasSubstr("collecting again")));
 }
 
+TEST(RealTimeTrainerTest, ALinkThatCannotHoldAnEpisodeStopsTheRunWithItsLoss) {
+  Emulator e(/*packet_loss=*/0.9);
+  const Config config = RunFor(e.emulator, 300, {"real.max_short_episodes=3"});
+  const std::filesystem::path dir = FreshDir("real_time_livelock");
+  const std::atomic<bool> stop{false};
+  std::vector<std::string> log;
+  try {
+    Train(config, dir, stop, nullptr, false, &log);
+    FAIL() << "the run went on";
+  } catch (const RobotLinkFailure& failure) {
+    EXPECT_THAT(failure.what(), HasSubstr("3 episodes in a row ended within a second"));
+    EXPECT_THAT(failure.what(), HasSubstr("% of the robot's states"));
+  }
+  // every stop is logged, also those --auto-reset recovered from without the operator
+  EXPECT_THAT(log, ::testing::Contains(HasSubstr("state_timeout")));
+}
+
+TEST(RealTimeTrainerTest, TheOperatorIsToldWhenTheRobotStoppedAnswering) {
+  Emulator e;
+  Config config = RunFor(e.emulator, 300);
+  const std::filesystem::path dir = FreshDir("real_time_silent");
+  std::vector<std::string> requests;
+  auto prompt = [&requests](const std::string& request) {
+    requests.push_back(request);
+    if (requests.size() == 1) return true;  // stand up and start
+    return false;                           // then the operator gives up
+  };
+  RealTimeTrainer trainer(
+      config, dir, [](const std::string&) {}, prompt, RealTimeOptions{}, false);
+  trainer.Connect();
+  CreateRunFolder(dir, config, false);
+  std::thread silence([&e] {
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    e.emulator.Stop();  // the robot goes dead
+  });
+  const std::atomic<bool> stop{false};
+  EXPECT_FALSE(trainer.Run(stop));
+  silence.join();
+  ASSERT_EQ(requests.size(), 2u);
+  EXPECT_THAT(requests[1], HasSubstr("state_timeout"));
+  EXPECT_THAT(requests[1], HasSubstr("the robot stopped answering"));
+}
+
 TEST(RealTimeTrainerTest, RefusesTheFallCritic) {
   Emulator e;
   const Config config = RunFor(e.emulator, 10, {"safety.weight=1"});

@@ -55,6 +55,8 @@ void AddEmulateGo1Command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--latency-ms", o->latency_ms, "extra latency of every state packet, ms")
       ->check(CLI::Range(0.0, 1000.0));
+  command->add_option("--latency-at", f.latency_from, "the extra latency from this many seconds after start")
+      ->check(NotNegative());
   command->add_option("--corrupt", f.corrupt, "share of state packets with a bad CRC, 0..1")
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--silent-at", f.silent_from, "go silent this many seconds after start");

@@ -14,4 +14,24 @@ inline double Percentile(std::vector<double> values, double fraction) {
   return values[k];
 }
 
+// The latest `capacity` values of a stream (a ring), for percentiles over a recent window.
+class RecentValues {
+ public:
+  explicit RecentValues(size_t capacity) : capacity_(capacity) {}
+  void Add(double value) {
+    if (values_.size() < capacity_) {
+      values_.push_back(value);
+    } else {
+      values_[next_] = value;
+      next_ = (next_ + 1) % capacity_;
+    }
+  }
+  const std::vector<double>& values() const { return values_; }
+
+ private:
+  size_t capacity_;
+  size_t next_ = 0;
+  std::vector<double> values_;
+};
+
 }  // namespace aprl

@@ -247,6 +247,8 @@ void AddRealKeys(ConfigSchema& s, RealSettings& c) {
   s.AddDouble("real.max_temperature", &c.max_temperature, 20.0, 120.0,
               "joint temperature limit, °C (above: sit down)");
   s.AddDouble("real.state_timeout", &c.state_timeout, 0.002, 1.0, "no valid state this long: damping, s");
+  s.AddDouble("real.max_state_delay", &c.max_state_delay, 0.001, 10.0,
+              "a state later than the link's usual by this: damping, s");
   s.AddDouble("real.target_timeout", &c.target_timeout, 0.06, 10.0, "no new target this long: damping, s");
   s.AddDouble("real.pause_threshold", &c.pause_threshold, 0.0, 1.0, "right stick up past this pauses");
   s.AddDouble("real.estimator_process_noise", &c.estimator_process_noise, 1e-9, 100.0,
@@ -261,6 +263,8 @@ void AddRealKeys(ConfigSchema& s, RealSettings& c) {
               "learner ceiling in agent updates per environment step; 0 = none");
   s.AddDouble("real.reset_timeout", &c.reset_timeout, 0.1, 3600.0,
               "--auto-reset: wait this long for the robot to stand, s");
+  s.AddInt("real.max_short_episodes", &c.max_short_episodes, 1, 1000000,
+           "episodes in a row ending within a second before the run stops");
 }
 
 // The DroQ keys that lived in [agent] before the learners had sections of their own.

@@ -21,6 +21,7 @@ struct RealSettings {
   double max_power = 500.0;               // W of Σ|τ·q̇|: above, damping
   double max_temperature = 60.0;          // °C: above, sit down and wait for the operator
   double state_timeout = 0.020;           // s without a valid state: damping
+  double max_state_delay = 0.050;         // s a state may arrive later than the link's usual: above, damping
   double target_timeout = 0.200;          // s without a new target: damping
   double pause_threshold = 0.5;           // the remote's right stick up past this pauses collection
   double estimator_process_noise = 0.0306;       // Kalman Q per step
@@ -29,11 +30,14 @@ struct RealSettings {
   // below this share of the robot's weight on the feet (with gravity felt) the trunk rests on the ground and
   // the legs' velocity is taken as zero (see VelocityEstimatorSettings); 0 = off, the released estimator
   double estimator_support_fraction = 0.5;
-  // the learner's ceiling, in agent updates (each utd critic steps of the learner) per environment step: it updates
-  // as fast as it can up to this, so it never trains harder on the data than the method's ratio (e.g. while
-  // the robot waits for the operator); 0 = no ceiling
+  // the learner's ceiling, in agent updates (each utd critic steps of the learner) per environment step: it
+  // updates as fast as it can up to this, so it never trains harder on the data than the method's ratio (e.g.
+  // while the robot waits for the operator); 0 = no ceiling
   double max_updates_per_step = 1.0;
   double reset_timeout = 30.0;  // --auto-reset: s to wait for the robot to stand before asking the operator
+  // episodes in a row that end within a second before the run stops: the link cannot hold the robot (e.g. it
+  // loses most states), and standing it up again would only repeat that
+  int max_short_episodes = 5;
 };
 
 }  // namespace aprl

@@ -3,6 +3,8 @@
 // learner's inbox. It never waits on the learner.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <ctime>
 #include <thread>
 
 #include "aprl/core/realtime_priority.h"
@@ -29,8 +31,8 @@ bool Standing(const LowState& state) {
 // --auto-reset stands the robot up by itself after a fall, a watchdog or the power limit; a hot joint and
 // the emergency stop always need the operator.
 bool AutoClearable(const std::optional<Intervention>& reason) {
-  return !reason || *reason == Intervention::kStateTimeout || *reason == Intervention::kTargetTimeout ||
-         *reason == Intervention::kPowerLimit;
+  return !reason || *reason == Intervention::kStateTimeout || *reason == Intervention::kStateDelay ||
+         *reason == Intervention::kTargetTimeout || *reason == Intervention::kPowerLimit;
 }
 
 }  // namespace
@@ -55,6 +57,7 @@ void RealTimeTrainer::ControlLoop(const std::atomic<bool>& stop) {
       if (paused) log_("paused by the remote at step " + std::to_string(control_step_.load()));
       while (driver.paused() && !Halted(stop)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (paused) log_("collecting again");
+      if (stopped) CheckEpisodeLength("the driver stopped");
       // after a pause the driver follows targets again from the held pose: a fresh episode, no operator
       observation =
           StartEpisode(stopped ? "the driver stopped (" + DriverModeName(driver.mode()) + ")" : "", stop);
@@ -89,8 +92,10 @@ void RealTimeTrainer::ControlLoop(const std::atomic<bool>& stop) {
     inbox_.Push(std::move(t));
     ++control_step_;
     if (result.terminated) {
+      CheckEpisodeLength("a fall");
       observation = StartEpisode("fell at step " + std::to_string(control_step_.load()), stop);
     } else if (result.truncated) {
+      short_episodes_ = 0;
       observation = StartEpisode("", stop);
     } else {
       observation = result.observation;
@@ -114,7 +119,8 @@ std::optional<Eigen::VectorXf> RealTimeTrainer::StartEpisode(const std::string& 
   if (!why.empty()) {
     driver.Relax();
     const std::optional<Intervention> reason = driver.stop_reason();
-    const std::string what = reason ? why + ": " + InterventionName(*reason) : why;
+    const std::string what = (reason ? why + ": " + InterventionName(*reason) : why) + SilenceNote();
+    log_(what);
     const bool automatic = options_.auto_reset && AutoClearable(reason) && WaitUntilStanding(stop);
     if (Halted(stop)) return std::nullopt;
     if (!automatic) {
@@ -123,6 +129,40 @@ std::optional<Eigen::VectorXf> RealTimeTrainer::StartEpisode(const std::string& 
     driver.ClearStop();
   }
   return task_.Reset();
+}
+
+void RealTimeTrainer::CheckEpisodeLength(const std::string& why) {
+  const double steps_per_second = 1.0 / config_.robot.control_dt;
+  short_episodes_ = episode_length_ < steps_per_second ? short_episodes_ + 1 : 0;
+  if (short_episodes_ < config_.real.max_short_episodes) return;
+  robot_.driver().Relax();  // the run ends here: leave the robot damped, not holding its last target
+  const DriverCounters c = robot_.driver().counters();
+  const double expected = static_cast<double>(c.received.accepted + c.dropped);
+  char text[320];
+  std::snprintf(text, sizeof(text),
+                "%d episodes in a row ended within a second (the last by %s after %d steps): the link lost "
+                "%.0f %% of the robot's states (%llu of %.0f), %llu arrived corrupted; check the network "
+                "between this computer and the robot (real.max_short_episodes = %d)",
+                short_episodes_, why.c_str(), episode_length_,
+                expected > 0 ? 100 * c.dropped / expected : 0.0, static_cast<unsigned long long>(c.dropped),
+                expected, static_cast<unsigned long long>(c.received.rejected()),
+                config_.real.max_short_episodes);
+  throw RobotLinkFailure(text);
+}
+
+std::string RealTimeTrainer::SilenceNote() const {
+  double age = 0;
+  const bool heard = robot_.driver().LatestState(&age).has_value();
+  if (heard && age < config_.real.state_timeout) return "";
+  if (!heard) return "; the robot has not answered at all: check its power and the network";
+  const std::time_t since = std::time(nullptr) - static_cast<std::time_t>(std::lround(age));
+  char clock[16];
+  std::strftime(clock, sizeof(clock), "%H:%M:%S", std::localtime(&since));
+  char text[160];
+  std::snprintf(text, sizeof(text),
+                "; the robot stopped answering %.1f s ago (at %s): check its power and the network", age,
+                clock);
+  return text;
 }
 
 bool RealTimeTrainer::WaitUntilStanding(const std::atomic<bool>& stop) {

@@ -43,6 +43,10 @@ nlohmann::json DriverJson(const DriverCounters& c) {
   j["bad_header"] = c.received.bad_header;
   j["wrong_length"] = c.received.wrong_length;
   j["dropped"] = c.dropped;
+  j["stale"] = c.stale;
+  j["delay_p50_ms"] = c.delay_p50_ms;
+  j["delay_p99_ms"] = c.delay_p99_ms;
+  j["delay_max_ms"] = c.delay_max_ms;
   j["late_cycles"] = c.late_cycles;
   j["jitter_p50_ms"] = c.jitter_p50_ms;
   j["jitter_p99_ms"] = c.jitter_p99_ms;
@@ -74,6 +78,7 @@ Go1RealSettings RealRobotSettings(const Config& config) {
   d.safety.max_power = r.max_power;
   d.safety.max_temperature = r.max_temperature;
   d.safety.state_timeout = r.state_timeout;
+  d.safety.max_state_delay = r.max_state_delay;
   d.safety.target_timeout = r.target_timeout;
   d.remote.pause_threshold = r.pause_threshold;
   d.estimator.process_noise = r.estimator_process_noise;

@@ -47,6 +47,13 @@ struct RealTimeOptions {
   bool auto_reset = false;
 };
 
+// The run stopped because the link to the robot cannot keep an episode going; the message gives the
+// measured loss.
+class RobotLinkFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class RealTimeTrainer {
  public:
   // Opens the link to config.real's robot and starts the driver (std::runtime_error naming the port);
@@ -86,6 +93,11 @@ class RealTimeTrainer {
   // --auto-reset: waits until the robot stands (the emulator put it back); false after real.reset_timeout.
   bool WaitUntilStanding(const std::atomic<bool>& stop);
   bool Halted(const std::atomic<bool>& stop) const { return stop.load() || halt_.load(); }
+  // Counts the episode that just ended if it lasted under a second; throws RobotLinkFailure, with the
+  // link's measured loss, after real.max_short_episodes of them in a row.
+  void CheckEpisodeLength(const std::string& why);
+  // "; the robot stopped answering ..." when no valid state is arriving, else "".
+  std::string SilenceNote() const;
 
   // learner thread
   void LearnerLoop();
@@ -118,6 +130,7 @@ class RealTimeTrainer {
   uint64_t policy_version_ = 0;
   double episode_return_ = 0;
   int episode_length_ = 0;
+  int short_episodes_ = 0;  // in a row
 
   // shared, none of it blocking the control thread
   PolicySnapshot snapshot_;

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <thread>
 
 #include "aprl/robot/go1/go1_driver.h"
@@ -29,9 +30,15 @@ Go1DriverSettings DriverFor(const Go1Emulator& emulator) {
   return d;
 }
 
+Go1DriverSettings Adjusted(Go1DriverSettings d, const std::function<void(Go1DriverSettings&)>& adjust) {
+  if (adjust) adjust(d);
+  return d;
+}
+
 // An emulator and a driver talking to it, both running; stopped (driver first) when the rig ends.
 struct Link {
-  explicit Link(const EmulatorFaults& faults = {}) : emulator(Emulator(faults)), driver(DriverFor(emulator)) {
+  explicit Link(const EmulatorFaults& faults = {}, const std::function<void(Go1DriverSettings&)>& adjust = {})
+      : emulator(Emulator(faults)), driver(Adjusted(DriverFor(emulator), adjust)) {
     emulator.Start();
     driver.Start();
   }
@@ -207,6 +214,87 @@ TEST(Go1LinkTest, RemotePausesAndStops) {
   Stand(driver, 0.2);
   EXPECT_EQ(driver.mode(), DriverMode::kDamping);
   EXPECT_EQ(driver.counters().interventions[Intervention::kEmergencyStop], 1u);
+}
+
+TEST(Go1LinkTest, ReplayedStatesAreRefusedAsStale) {
+  Link link;
+  Go1Emulator& emulator = link.emulator;
+  Go1Driver& driver = link.driver;
+  Stand(driver, 0.5);
+  // Genuine-looking old states (valid header and CRC, an early tick, every joint at 0) from elsewhere.
+  UdpSocket replayer(0);
+  replayer.SetPeer("127.0.0.1", driver.local_port());
+  LowState old;
+  old.tick = 5;
+  const std::vector<uint8_t> packet = EncodeLowState(old);
+  int replayed = 0;
+  Stand(driver, 0.5, [&] { replayed += replayer.Send(packet) ? 1 : 0; });
+  emulator.Stop();
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const DriverCounters c = driver.counters();
+  const EmulatorCounters e = emulator.counters();
+  driver.Stop();
+  EXPECT_EQ(replayed, 10);
+  EXPECT_EQ(c.stale, 10u);
+  EXPECT_EQ(c.received.accepted, e.states_sent + 10);  // valid packets, refused for their tick
+  EXPECT_LE(c.dropped, 3u);  // no lost states: the old ticks did not reset the count
+  EXPECT_EQ(driver.mode(), DriverMode::kActive);
+  EXPECT_GT(emulator.TrunkHeight(), 0.2);
+}
+
+TEST(Go1LinkTest, TheTickWrapsAndARestartedRobotIsFollowed) {
+  UdpSocket robot(0);
+  Go1DriverSettings settings;
+  settings.robot_host = "127.0.0.1";
+  settings.robot_port = robot.local_port();
+  settings.local_port = 0;
+  Go1Driver driver(settings);
+  driver.Start();
+  robot.SetPeer("127.0.0.1", driver.local_port());
+  auto send = [&](std::initializer_list<uint32_t> ticks) {
+    for (uint32_t tick : ticks) {
+      LowState s;
+      s.tick = tick;
+      robot.Send(EncodeLowState(s));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  };
+  send({0xFFFFFFFDu, 0xFFFFFFFEu, 0xFFFFFFFFu, 0u, 1u, 3u});
+  DriverCounters c = driver.counters();
+  EXPECT_EQ(c.received.accepted, 6u);
+  EXPECT_EQ(c.stale, 0u);
+  EXPECT_EQ(c.dropped, 1u);  // tick 2
+  send({2u, 0xFFFFFFFFu});   // backwards: stale
+  EXPECT_EQ(driver.counters().stale, 2u);
+  // After more than a second of silence a smaller tick is a restarted robot, followed from there.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  send({1u, 2u});
+  c = driver.counters();
+  driver.Stop();
+  EXPECT_EQ(c.stale, 2u);
+  EXPECT_EQ(c.received.accepted, 10u);
+  EXPECT_EQ(c.dropped, 1u);
+}
+
+TEST(Go1LinkTest, ALatencyThatBuildsUpMeansDamping) {
+  EmulatorFaults faults;
+  faults.extra_latency = 0.1;
+  faults.latency_from = 1.0;
+  // a watchdog slower than the delay, so that the states' 100 ms pause is not what stops the robot
+  Link link(faults, [](Go1DriverSettings& d) { d.safety.state_timeout = 0.3; });
+  Go1Driver& driver = link.driver;
+  Stand(driver, 0.9);
+  const DriverCounters before = driver.counters();
+  Stand(driver, 0.6);
+  const DriverCounters c = driver.counters();
+  driver.Stop();
+  EXPECT_LT(before.delay_p99_ms, 10.0);
+  EXPECT_EQ(driver.mode(), DriverMode::kDamping);
+  EXPECT_EQ(c.interventions[Intervention::kStateDelay], 1u);
+  EXPECT_EQ(c.interventions[Intervention::kStateTimeout], 0u);
+  EXPECT_GT(c.delay_max_ms, 90.0);
+  EXPECT_EQ(driver.stop_reason(), Intervention::kStateDelay);
 }
 
 }  // namespace

@@ -11,6 +11,12 @@ namespace aprl {
 namespace {
 
 constexpr size_t kJitterWindow = 20000;  // cycles kept for the percentiles (40 s at 500 Hz)
+constexpr size_t kDelayWindow = 40000;   // states kept for the percentiles (40 s at 1 kHz)
+// Two quartz clocks drift apart by well under 100 ppm, so the delay's floor may rise that fast and no faster:
+// a delay that builds up within minutes stays visible.
+constexpr double kClockDrift = 1e-4;
+// A backwards tick after this long without an accepted state is a restarted robot, not a replay.
+constexpr double kTickRestartSeconds = 1.0;
 
 }  // namespace
 
@@ -47,7 +53,11 @@ RobotState ToRobotState(const LowState& s) {
 }
 
 Go1Driver::Go1Driver(const Go1DriverSettings& settings)
-    : settings_(settings), socket_(settings.local_port), estimator_(settings.estimator) {
+    : settings_(settings),
+      socket_(settings.local_port),
+      estimator_(settings.estimator),
+      jitter_ms_(kJitterWindow),
+      delay_ms_(kDelayWindow) {
   socket_.SetPeer(settings.robot_host, settings.robot_port);
   previous_target_ = target_ = hold_target_ = sit_from_ = NominalPose();
 }
@@ -93,13 +103,28 @@ void Go1Driver::Loop() {
 void Go1Driver::RecordJitter(double lateness_s) {
   std::lock_guard lock(mutex_);
   if (lateness_s > 0.5 / settings_.loop_hz) ++counters_.late_cycles;
-  if (jitter_ms_.size() < kJitterWindow) {
-    jitter_ms_.push_back(1000 * lateness_s);
-  } else {
-    jitter_ms_[jitter_next_] = 1000 * lateness_s;
-    jitter_next_ = (jitter_next_ + 1) % kJitterWindow;
-  }
+  jitter_ms_.Add(1000 * lateness_s);
   counters_.jitter_max_ms = std::max(counters_.jitter_max_ms, 1000 * lateness_s);
+}
+
+bool Go1Driver::AcceptTick(uint32_t tick, double now) {
+  // the difference as a signed 32-bit number, so the counter's wrap after 49 days is a step of 1
+  const int64_t step = last_tick_ ? static_cast<int32_t>(tick - *last_tick_) : 0;
+  const bool restart = !last_tick_ || (step <= 0 && now - state_time_ > kTickRestartSeconds);
+  if (!restart && step <= 0) {
+    ++counters_.stale;
+    return false;
+  }
+  if (!restart && step > 1) counters_.dropped += static_cast<uint64_t>(step - 1);
+  unwrapped_tick_ = restart ? tick : unwrapped_tick_ + step;
+  const double offset_ms = 1000 * now - static_cast<double>(unwrapped_tick_);
+  delay_floor_ms_ =
+      restart ? offset_ms : std::min(offset_ms, delay_floor_ms_ + kClockDrift * 1000 * (now - state_time_));
+  delay_s_ = (offset_ms - delay_floor_ms_) / 1000;
+  delay_ms_.Add(1000 * delay_s_);
+  counters_.delay_max_ms = std::max(counters_.delay_max_ms, 1000 * delay_s_);
+  last_tick_ = tick;
+  return true;
 }
 
 void Go1Driver::ReceiveStates(double now) {
@@ -112,10 +137,11 @@ void Go1Driver::ReceiveStates(double now) {
                            : DecodeLowState(std::span(buffer).first(size), &error, settings_.state_size);
     counters_.received.Count(*n > buffer.size() ? PacketError::kWrongLength : error);
     if (!state) continue;
-    if (last_tick_ && state->tick > *last_tick_ + 1) counters_.dropped += state->tick - *last_tick_ - 1;
+    const std::optional<uint32_t> previous_tick = last_tick_;
+    if (!AcceptTick(state->tick, now)) continue;
     // the robot's millisecond tick times the estimator's step (1 ms when nothing was lost)
-    const double dt = last_tick_ && state->tick > *last_tick_ ? 0.001 * (state->tick - *last_tick_) : 0.001;
-    last_tick_ = state->tick;
+    const uint32_t step = previous_tick ? state->tick - *previous_tick : 1;
+    const double dt = 0.001 * (step >= 1 && step < 1000 ? step : 1);
     velocity_sum_ += estimator_.Step(ToRobotState(*state), dt);
     ++velocity_count_;
     const bool first = !state_;
@@ -194,6 +220,8 @@ void Go1Driver::Cycle(double now) {
   clear_requested_ = false;
   if (moving && now - state_time_ > s.state_timeout) {
     EnterStop(DriverMode::kDamping, Intervention::kStateTimeout, now);
+  } else if (moving && delay_s_ > s.max_state_delay) {
+    EnterStop(DriverMode::kDamping, Intervention::kStateDelay, now);
   } else if (mode != DriverMode::kDamping && EmergencyStopRequested(remote, settings_.remote)) {
     EnterStop(DriverMode::kDamping, Intervention::kEmergencyStop, now);
   } else if (mode == DriverMode::kActive && target_time_ >= 0 && now - target_time_ > s.target_timeout) {
@@ -271,8 +299,10 @@ std::optional<Intervention> Go1Driver::stop_reason() const {
 DriverCounters Go1Driver::counters() const {
   std::lock_guard lock(mutex_);
   DriverCounters c = counters_;
-  c.jitter_p50_ms = Percentile(jitter_ms_, 0.5);
-  c.jitter_p99_ms = Percentile(jitter_ms_, 0.99);
+  c.jitter_p50_ms = Percentile(jitter_ms_.values(), 0.5);
+  c.jitter_p99_ms = Percentile(jitter_ms_.values(), 0.99);
+  c.delay_p50_ms = Percentile(delay_ms_.values(), 0.5);
+  c.delay_p99_ms = Percentile(delay_ms_.values(), 0.99);
   return c;
 }
 

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "aprl/core/percentile.h"
 #include "aprl/core/udp_socket.h"
 #include "aprl/robot/go1/low_state.h"
 #include "aprl/robot/go1/remote_control.h"
@@ -51,12 +52,17 @@ struct DriverCounters {
   bool realtime = false;     // the loop thread got its SCHED_FIFO priority (needs root or CAP_SYS_NICE)
   PacketCounters received;   // accepted and rejected state packets
   uint64_t dropped = 0;      // state ticks skipped by the robot's millisecond counter (lost packets)
+  uint64_t stale = 0;        // states whose tick was not newer than the last accepted one (replayed or
+                             // reordered): refused
   uint64_t late_cycles = 0;  // woke more than half a period late
   InterventionCounters interventions;
   double stop_state_age_ms =
       0;                    // age of the newest state when the latest stop began (the watchdog's reaction)
   double peak_power_w = 0;  // highest averaged mechanical power seen
   double jitter_p50_ms = 0, jitter_p99_ms = 0, jitter_max_ms = 0;  // wake-up lateness
+  // added delay of the accepted states: each one's age, from the robot's millisecond tick against our clock,
+  // over the least delayed state's (a delay present from the first state on cannot be seen this way)
+  double delay_p50_ms = 0, delay_p99_ms = 0, delay_max_ms = 0;
 };
 
 class Go1Driver {
@@ -89,6 +95,7 @@ class Go1Driver {
   // What caused the current damping or sitting stop: nullopt while moving or after Relax.
   std::optional<Intervention> stop_reason() const;
   DriverCounters counters() const;
+  uint16_t local_port() const { return socket_.local_port(); }
 
  private:
   double Now() const;  // s since Start, steady clock
@@ -102,6 +109,9 @@ class Go1Driver {
   std::optional<JointVector> CycleTarget(double now);
   void EnterStop(DriverMode mode, Intervention why, double now);
   void RecordJitter(double lateness_s);
+  // Whether `tick` is the next state to accept (false: stale, counted); counts the ticks skipped before it
+  // and measures its added delay.
+  bool AcceptTick(uint32_t tick, double now);
 
   Go1DriverSettings settings_;
   UdpSocket socket_;
@@ -121,8 +131,8 @@ class Go1Driver {
   Eigen::Vector3d velocity_sum_ = Eigen::Vector3d::Zero();
   int velocity_count_ = 0;
   DriverCounters counters_;
-  std::vector<double> jitter_ms_;  // ring of recent wake-up latenesses
-  size_t jitter_next_ = 0;
+  RecentValues jitter_ms_;  // recent wake-up latenesses
+  RecentValues delay_ms_;   // recent added delays of accepted states
 
   // loop-thread only
   double stop_time_ = 0;
@@ -130,6 +140,9 @@ class Go1Driver {
   double last_cycle_ = -1;
   JointVector sit_from_;
   std::optional<uint32_t> last_tick_;
+  int64_t unwrapped_tick_ = 0;  // ms: the robot's tick counted past its 32-bit wrap
+  double delay_floor_ms_ = 0;   // the least (our clock − tick) seen, rising by the clocks' possible drift
+  double delay_s_ = 0;          // of the newest accepted state
 };
 
 // The RobotState of a low state (joint order of go1_constants.h: motors 0..11; calibrated foot forces);

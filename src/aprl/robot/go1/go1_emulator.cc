@@ -107,7 +107,7 @@ void Go1Emulator::SendState(std::vector<uint8_t> packet, double now) {
     packet[100] ^= 0x5A;
     ++counters_.states_corrupted;
   }
-  outbox_.emplace_back(now + f.extra_latency, std::move(packet));
+  outbox_.emplace_back(now + (now >= f.latency_from ? f.extra_latency : 0.0), std::move(packet));
 }
 
 void Go1Emulator::Tick(double now) {

@@ -23,6 +23,7 @@ namespace aprl {
 struct EmulatorFaults {
   double packet_loss = 0;       // share of state packets not sent, [0, 1]
   double extra_latency = 0;     // s added before each state packet leaves
+  double latency_from = 0;      // s after start from when extra_latency applies
   double corrupt = 0;           // share of state packets sent with a wrong CRC, [0, 1]
   double silent_from = -1;      // s after start when the robot stops sending (< 0: never)
   double silent_seconds = 0;    // how long it stays silent

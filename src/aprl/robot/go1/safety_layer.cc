@@ -17,6 +17,8 @@ std::string InterventionName(Intervention kind) {
       return "temperature";
     case Intervention::kStateTimeout:
       return "state_timeout";
+    case Intervention::kStateDelay:
+      return "state_delay";
     case Intervention::kTargetTimeout:
       return "target_timeout";
     case Intervention::kEmergencyStop:

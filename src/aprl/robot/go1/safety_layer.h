@@ -22,6 +22,9 @@ struct Go1SafetySettings {
   double power_window = 0.1;      // s: the power is averaged (exponentially) over this before the check
   double max_temperature = 60.0;  // °C; above: sit down, then wait for the operator
   double state_timeout = 0.020;   // s without a valid state: damping
+  // s of added delay of the newest state (its age from the robot's tick, over the least delayed state's);
+  // above: damping
+  double max_state_delay = 0.050;
   double target_timeout = 0.200;  // s without a new policy target: damping
   double damping_kd = 3.0;        // N·m·s/rad of the damping command
   double sit_seconds = 2.0;       // time to move to the sitting pose
@@ -34,6 +37,7 @@ enum class Intervention {
   kPowerLimit,     // the mechanical power exceeded max_power
   kTemperature,    // a joint passed max_temperature
   kStateTimeout,   // no valid state for state_timeout
+  kStateDelay,     // the newest state arrived more than max_state_delay later than the link's usual
   kTargetTimeout,  // no new target for target_timeout
   kEmergencyStop,  // the remote's emergency-stop combination
   kCount
