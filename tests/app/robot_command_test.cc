@@ -16,11 +16,12 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// Small networks and a short warm-up: a run of a few seconds.
+// Small networks and a short warm-up: a run of a few seconds (and a second at most to wait at its end for the
+// robot to be still: the emulator stands a damped robot up again after a second).
 constexpr char kShortRun[] =
     " --local-port 0 --host 127.0.0.1 --set droq.utd=2 --set droq.batch_size=32"
     " --set agent.replay_capacity=1000 --set train.start_training=60 --set train.log_every=60"
-    " --set train.checkpoint_every=60";
+    " --set train.checkpoint_every=60 --set real.rest_timeout=1";
 
 struct Emulator {
   Emulator() : emulator(Settings()) { emulator.Start(); }
@@ -76,7 +77,7 @@ TEST(RobotCommandTest, CrossqTrainsInRealTimeAndAFinishedRunIsNeitherShortenedNo
                                  " --local-port 0 --host 127.0.0.1 --set agent.algorithm=crossq"
                                  " --set crossq.batch_size=32 --set agent.replay_capacity=1000"
                                  " --set train.start_training=40 --set train.log_every=40"
-                                 " --set train.checkpoint_every=40");
+                                 " --set train.checkpoint_every=40 --set real.rest_timeout=1");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(ReadFile(dir / "final" / "critics.safetensors"), HasSubstr("critic0.1.renorm.running_var"));
   EXPECT_THAT(ReadFile(dir / "config.toml"), HasSubstr("algorithm = 'crossq'"));
@@ -98,6 +99,45 @@ TEST(RobotCommandTest, WithoutAutoResetTheOperatorIsAskedAndEndOfInputStops) {
   EXPECT_EQ(run.exit_code, 130) << run.err;
   EXPECT_THAT(run.err, HasSubstr("press Enter"));
   EXPECT_THAT(run.err, HasSubstr("aprl robot --resume"));
+}
+
+TEST(RobotCommandTest, ARunCheckpointsByWallTimeAndAResumeWithNoCheckpointIsRefused) {
+  Emulator e;
+  const std::filesystem::path dir = FreshDir("robot_checkpoints");
+  // steps checkpoints never fall due within the run; a checkpoint every second does
+  const CommandRun run =
+      RunAprl("robot --port " + e.port() + " --steps 120 --auto-reset --out " + dir.string() + kShortRun +
+              " --set train.checkpoint_every=100000 --set real.checkpoint_seconds=1");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  int before_the_end = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "checkpoints"))
+    before_the_end += entry.path().filename().string() < "step_0000000120" ? 1 : 0;
+  EXPECT_GE(before_the_end, 1);
+
+  // a run that stopped before its first checkpoint cannot be resumed: starting over would be a new run
+  std::filesystem::remove_all(dir / "checkpoints");
+  const std::string config = ReadFile(dir / "config.toml");
+  const std::string metrics = ReadFile(dir / "metrics.csv");
+  const CommandRun resume = RunAprl("robot --port " + e.port() + " --auto-reset --resume " + dir.string() +
+                                    " --steps 240 --local-port 0 --host 127.0.0.1");
+  EXPECT_EQ(resume.exit_code, 2);
+  EXPECT_THAT(resume.err, HasSubstr("has no checkpoint to continue from"));
+  EXPECT_THAT(resume.err, HasSubstr("--force"));
+  EXPECT_EQ(ReadFile(dir / "config.toml"), config);
+  EXPECT_EQ(ReadFile(dir / "metrics.csv"), metrics);
+}
+
+TEST(RobotCommandTest, ProbeListensWithoutMovingTheRobotAndGivesAVerdict) {
+  Emulator e;
+  const CommandRun run =
+      RunAprl("robot --probe --seconds 1 --port " + e.port() + " --host 127.0.0.1 --local-port 0");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("idle commands only"));
+  EXPECT_THAT(run.out, HasSubstr("verdict: OK, the 820-byte state layout"));
+  EXPECT_TRUE(e.emulator.Damped());
+  const CommandRun nobody = RunAprl("robot --probe --seconds 0.3 --port 9 --host 127.0.0.1 --local-port 0");
+  EXPECT_EQ(nobody.exit_code, 1);
+  EXPECT_THAT(nobody.out, HasSubstr("nothing arrived"));
 }
 
 TEST(RobotCommandTest, NoRobotIsAClearErrorAndLeavesNoRunFolder) {

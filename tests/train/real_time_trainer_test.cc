@@ -12,6 +12,7 @@
 
 #include "aprl/core/error.h"
 #include "aprl/robot/go1/go1_emulator.h"
+#include "aprl/robot/go1/safety_layer.h"
 #include "aprl/train/run_folder.h"
 #include "testing/fresh_dir.h"
 
@@ -38,10 +39,11 @@ struct Emulator {
 // The go1_real preset aimed at `emulator`, `steps` long, learning after 100 steps.
 Config RunFor(const Go1Emulator& emulator, int steps, std::vector<std::string> overrides = {}) {
   std::vector<std::string> all = {
-      "real.host=127.0.0.1",        "real.port=" + std::to_string(emulator.port()),
-      "real.local_port=0",          "train.steps=" + std::to_string(steps),
-      "train.start_training=100",   "train.log_every=100",
-      "train.checkpoint_every=100", "agent.replay_capacity=5000"};
+      "real.host=127.0.0.1", "real.port=" + std::to_string(emulator.port()), "real.local_port=0",
+      "train.steps=" + std::to_string(steps), "train.start_training=100", "train.log_every=100",
+      "train.checkpoint_every=100", "agent.replay_capacity=5000",
+      // the emulator stands a damped robot up after a second, so it may never lie still for long
+      "real.rest_timeout=2"};
   all.insert(all.end(), overrides.begin(), overrides.end());
   return LoadConfig(std::string(APRL_SOURCE_DIR) + "/configs/go1_real.toml", all);
 }
@@ -169,6 +171,13 @@ TEST(RealTimeTrainerTest, AStoppedRunResumesItsLearningStateUnderPacketLoss) {
   EXPECT_EQ(second.trainer->timing().steps, 300 - stopped_at);  // this session's steps
   const nlohmann::json summary = ReadJson(dir / kSummaryFile);
   EXPECT_EQ(summary["steps"], 300);
+  // the run's counters are summed over its two sessions
+  EXPECT_EQ(summary["sessions"], 2);
+  EXPECT_EQ(summary["control_steps"], 300);
+  EXPECT_EQ(summary["updates"], second.trainer->counters().updates);
+  EXPECT_GT(summary["driver"]["received"].get<uint64_t>(),
+            second.trainer->driver_counters().received.accepted);
+  EXPECT_GE(summary["driver"]["dropped"].get<uint64_t>(), driver.dropped);
 }
 
 TEST(RealTimeTrainerTest, TheRemotesPauseHoldsCollectionAndTrainingGoesOnWithoutTheOperator) {
@@ -236,6 +245,39 @@ TEST(RealTimeTrainerTest, TheOperatorIsToldWhenTheRobotStoppedAnswering) {
   ASSERT_EQ(requests.size(), 2u);
   EXPECT_THAT(requests[1], HasSubstr("state_timeout"));
   EXPECT_THAT(requests[1], HasSubstr("the robot stopped answering"));
+}
+
+TEST(RealTimeTrainerTest, AHotJointWithNoOperatorSitsDownFullyAndIsDampedBeforeTheRunLetsGo) {
+  EmulatorSettings settings = Emulator::Settings(0);
+  settings.auto_reset = false;
+  settings.faults.hot_joint = 1;
+  settings.faults.hot_from = 2.0;
+  Go1Emulator emulator(settings);
+  emulator.Start();
+  const Config config = RunFor(emulator, 300);
+  const std::filesystem::path dir = FreshDir("real_time_hot");
+  int prompts = 0;
+  // the operator starts the run, then is gone (end of input) when the joint is hot
+  auto prompt = [&prompts](const std::string&) { return ++prompts == 1; };
+  std::vector<std::string> log;
+  auto keep = [&log, mutex = std::make_shared<std::mutex>()](const std::string& line) {
+    std::lock_guard lock(*mutex);
+    log.push_back(line);
+  };
+  {
+    RealTimeTrainer trainer(config, dir, keep, prompt, RealTimeOptions{}, false);
+    trainer.Connect();
+    CreateRunFolder(dir, config, false);
+    const std::atomic<bool> stop{false};
+    EXPECT_FALSE(trainer.Run(stop));
+  }  // the link is closed here, as when the program exits
+  const RobotState rest = emulator.TrueState();
+  emulator.Stop();
+  EXPECT_EQ(prompts, 2);
+  EXPECT_NEAR(rest.joint_position[1], SittingPose()[1], 0.15);  // the sit-down was finished
+  EXPECT_TRUE(emulator.Damped());                               // and then damped
+  EXPECT_LT(rest.joint_velocity.cwiseAbs().maxCoeff(), 0.2);
+  EXPECT_THAT(log, ::testing::Contains(HasSubstr("the robot is at rest")));
 }
 
 TEST(RealTimeTrainerTest, RefusesTheFallCritic) {

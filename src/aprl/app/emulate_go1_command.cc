@@ -30,12 +30,14 @@ void PrintCounters(const Go1Emulator& emulator, double seconds, std::pair<double
   since = {seconds, c.forward_distance};
   std::printf(
       "%.1f s: %llu states sent, %llu lost, %llu corrupted; %llu commands (%llu refused); "
-      "trunk %.3f m; %llu auto-resets; true forward velocity %.3f m/s (mean since the last line)\n",
+      "trunk %.3f m; %llu auto-resets; %llu late ticks%s; true forward velocity %.3f m/s (mean since the "
+      "last line)\n",
       seconds, static_cast<unsigned long long>(c.states_sent), static_cast<unsigned long long>(c.states_lost),
       static_cast<unsigned long long>(c.states_corrupted),
       static_cast<unsigned long long>(c.commands.accepted),
       static_cast<unsigned long long>(c.commands.rejected()), emulator.TrunkHeight(),
-      static_cast<unsigned long long>(c.auto_resets), velocity);
+      static_cast<unsigned long long>(c.auto_resets), static_cast<unsigned long long>(c.late_ticks),
+      c.realtime ? " (SCHED_FIFO)" : "", velocity);
   std::fflush(stdout);
 }
 

@@ -9,6 +9,7 @@
 #include "aprl/app/config_options.h"
 #include "aprl/app/stop_signal.h"
 #include "aprl/core/error.h"
+#include "aprl/robot/go1/go1_probe.h"
 #include "aprl/train/real_time_trainer.h"
 #include "aprl/train/run_folder.h"
 
@@ -29,6 +30,8 @@ struct RobotOptions {
   std::string resume;
   bool force = false;
   RealTimeOptions real_time;
+  bool probe = false;
+  double probe_seconds = 5.0;
 };
 
 // Waits for a line on standard input while watching `stop`; false at end of input or on a stop.
@@ -53,8 +56,27 @@ std::vector<std::string> Overrides(const RobotOptions& o) {
   return overrides;
 }
 
+// --probe: listens to the robot without moving it and prints the verdict; exit 1 when something is wrong.
+void Probe(const RobotOptions& o) {
+  ConfigOptions options = o.config;
+  if (options.path.empty()) options.path = ResolveDataPath("configs/go1_real.toml").string();
+  for (const std::string& item : Overrides(o)) options.overrides.push_back(item);
+  const Config config = LoadConfig(options);
+  ProbeSettings settings;
+  settings.robot_host = config.real.host;
+  settings.robot_port = static_cast<uint16_t>(config.real.port);
+  settings.local_port = static_cast<uint16_t>(config.real.local_port);
+  settings.seconds = o.probe_seconds;
+  std::cout << "probing the Go1 at " << settings.robot_host << ":" << settings.robot_port << " for "
+            << settings.seconds << " s, sending idle commands only (no torque)" << std::endl;
+  const ProbeReport report = ProbeGo1(settings);
+  std::cout << report.Text();
+  if (!report.ok()) std::exit(1);
+}
+
 void TrainOnRobot(const RobotOptions& o) {
-  const std::atomic<bool>& stop = InstallStopSignals();
+  const RobotStopSignals signals = InstallRobotStopSignals();
+  const std::atomic<bool>& stop = signals.stop;
   const bool resume = !o.resume.empty();
   std::filesystem::path run_dir;
   Config config;
@@ -78,7 +100,9 @@ void TrainOnRobot(const RobotOptions& o) {
   // A run on the robot ends without the simulated evaluation of `aprl train`.
   config.train.eval_seconds = 0;
   auto prompt = [&stop](const std::string& request) { return WaitForEnter(request, stop); };
-  RealTimeTrainer trainer(config, run_dir, Log, prompt, o.real_time, isatty(STDERR_FILENO) != 0);
+  RealTimeOptions options = o.real_time;
+  options.skip_rest = &signals.skip_rest;
+  RealTimeTrainer trainer(config, run_dir, Log, prompt, options, isatty(STDERR_FILENO) != 0);
   // The robot must answer before a new run folder is made, so a wrong address leaves nothing behind.
   trainer.Connect();
   if (resume) {
@@ -126,7 +150,17 @@ void AddRobotCommand(CLI::App& app) {
   command->add_flag("--auto-reset", o->real_time.auto_reset,
                     "after a fall, wait for the robot to stand again (the emulator's --auto-reset) "
                     "instead of asking the operator");
+  command->add_flag("--probe", o->probe,
+                    "only listen to the robot (idle commands, no torque) and check its link and readings");
+  command->add_option("--seconds", o->probe_seconds, "with --probe: how long to listen (default 5)")
+      ->check(CLI::Range(0.1, 3600.0));
   command->callback([o] {
+    if (o->probe) {
+      if (!o->resume.empty() || !o->out.empty() || o->steps > 0)
+        throw InputError("--probe only listens: drop --resume, --out and --steps");
+      Probe(*o);
+      return;
+    }
     if (!o->resume.empty() && (!o->out.empty() || !o->config.path.empty() || !o->config.overrides.empty())) {
       throw InputError(
           "--resume continues a run with its own config.toml: drop --out, --config and --set (--host, "

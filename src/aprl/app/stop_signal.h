@@ -9,4 +9,12 @@ namespace aprl {
 // Installs the handlers and returns the flag they set. A second signal exits at once.
 const std::atomic<bool>& InstallStopSignals();
 
+// For `aprl robot`, whose exit first brings the robot to rest: the first signal sets `stop`, the second sets
+// `skip_rest` and says so on stderr, a third exits at once.
+struct RobotStopSignals {
+  const std::atomic<bool>& stop;
+  const std::atomic<bool>& skip_rest;
+};
+RobotStopSignals InstallRobotStopSignals();
+
 }  // namespace aprl

@@ -265,6 +265,10 @@ void AddRealKeys(ConfigSchema& s, RealSettings& c) {
               "--auto-reset: wait this long for the robot to stand, s");
   s.AddInt("real.max_short_episodes", &c.max_short_episodes, 1, 1000000,
            "episodes in a row ending within a second before the run stops");
+  s.AddDouble("real.rest_timeout", &c.rest_timeout, 0.0, 600.0,
+              "the exit waits this long, damping, for the robot to be still, s");
+  s.AddDouble("real.checkpoint_seconds", &c.checkpoint_seconds, 1.0, 86400.0,
+              "a checkpoint at least this often besides train.checkpoint_every, s");
 }
 
 // The DroQ keys that lived in [agent] before the learners had sections of their own.

@@ -38,6 +38,9 @@ struct RealSettings {
   // episodes in a row that end within a second before the run stops: the link cannot hold the robot (e.g. it
   // loses most states), and standing it up again would only repeat that
   int max_short_episodes = 5;
+  double rest_timeout = 10.0;  // s the exit waits, damping, for the robot to be still before letting go
+  // a checkpoint at least this often, s, besides train.checkpoint_every: robot time is what a crash loses
+  double checkpoint_seconds = 60.0;
 };
 
 }  // namespace aprl

@@ -59,6 +59,32 @@ nlohmann::json DriverJson(const DriverCounters& c) {
   return j;
 }
 
+// The timing of two sessions as one: counts add, the "_ms" figures (percentiles and maxima of a session)
+// and the peak power keep the worse, the updates per step follow from the summed updates and steps.
+nlohmann::json SumSessions(const nlohmann::json& before, const nlohmann::json& session) {
+  if (before.is_null()) return session;
+  nlohmann::json sum = session;
+  for (auto it = session.begin(); it != session.end(); ++it) {
+    if (!before.contains(it.key())) continue;
+    const nlohmann::json& old = before[it.key()];
+    const std::string& key = it.key();
+    if (it->is_object()) {
+      sum[key] = SumSessions(old, *it);
+    } else if (it->is_boolean()) {
+      sum[key] = old.get<bool>() && it->get<bool>();
+    } else if (key.ends_with("_ms") || key == "peak_power_w") {
+      sum[key] = std::max(old.get<double>(), it->get<double>());
+    } else if (it->is_number_integer()) {
+      sum[key] = old.get<int64_t>() + it->get<int64_t>();
+    }
+  }
+  if (sum.contains("learning_steps") && sum.contains("updates")) {
+    const int64_t steps = sum["learning_steps"].get<int64_t>();
+    sum["updates_per_step"] = steps > 0 ? static_cast<double>(sum["updates"].get<int64_t>()) / steps : 0.0;
+  }
+  return sum;
+}
+
 }  // namespace
 
 Go1RealSettings RealRobotSettings(const Config& config) {
@@ -79,6 +105,7 @@ Go1RealSettings RealRobotSettings(const Config& config) {
   d.safety.max_temperature = r.max_temperature;
   d.safety.state_timeout = r.state_timeout;
   d.safety.max_state_delay = r.max_state_delay;
+  d.safety.rest_timeout = r.rest_timeout;
   d.safety.target_timeout = r.target_timeout;
   d.remote.pause_threshold = r.pause_threshold;
   d.estimator.process_noise = r.estimator_process_noise;
@@ -138,17 +165,26 @@ int64_t RealTimeTrainer::ResumeFromCheckpoint() {
         const nlohmann::json s = LoadLearnerFiles(checkpoint, *agent_, buffer_, nullptr, check);
         ReadState(StateFilePath(checkpoint).string(), [&] {
           ReadCounters(s, counters_);
+          // what the earlier sessions measured, for the run's totals
+          earlier_sessions_ =
+              s.contains("timing_total") ? s["timing_total"] : s.value("timing", nlohmann::json());
           RestoreLearningState(s, soft_limit_, surprise_, interval_);
         });
       },
       log_);
-  if (latest) {
-    counters_.shrinks = soft_limit_.shrinks();
-    counters_.resets = soft_limit_.resets();
-    soft_limit_value_ = soft_limit_.value();
-    snapshot_.Publish(agent_->actor());
-    log_("resumed the learning state of " + latest->string() + " at step " + std::to_string(counters_.step));
+  if (!latest) {
+    // a robot's run cannot be replayed like a simulated one: starting over would be a new run
+    throw InputError(
+        "--resume " + run_dir_.string() +
+        ": the run has no checkpoint to continue from (it stopped before its first one). Nothing "
+        "was changed; start it again with `aprl robot --out " +
+        run_dir_.string() + " --force`");
   }
+  counters_.shrinks = soft_limit_.shrinks();
+  counters_.resets = soft_limit_.resets();
+  soft_limit_value_ = soft_limit_.value();
+  snapshot_.Publish(agent_->actor());
+  log_("resumed the learning state of " + latest->string() + " at step " + std::to_string(counters_.step));
   MetricsWriter::TruncateAfter(run_dir_ / kMetricsFile, counters_.step);
   LimitsLog::TruncateAfter(run_dir_, counters_.step);
   return counters_.step;
@@ -158,7 +194,7 @@ bool RealTimeTrainer::Run(const std::atomic<bool>& stop) {
   if (!metrics_writer_)
     metrics_writer_ = std::make_unique<MetricsWriter>(run_dir_ / kMetricsFile, IntervalMetrics::Columns());
   if (!limits_log_) limits_log_ = std::make_unique<LimitsLog>(run_dir_);
-  session_start_ = interval_start_ = Now();
+  session_start_ = interval_start_ = last_checkpoint_ = Now();
   wall_at_session_start_ = counters_.wall_seconds;
   session_start_step_ = counters_.step;
   session_start_updates_ = counters_.updates;
@@ -181,9 +217,11 @@ bool RealTimeTrainer::Run(const std::atomic<bool>& stop) {
   } catch (...) {
     halt_ = true;
     control.join();
+    BringToRest();
     throw;
   }
   control.join();
+  BringToRest();
   progress_.Finish();
   if (control_error_) {
     SaveCheckpoint();
@@ -265,7 +303,9 @@ void RealTimeTrainer::Absorb(const Transition& t) {
   counters_.wall_seconds = wall_at_session_start_ + (Now() - session_start_);
   if (!t.is_step) return;
   if (counters_.step % config_.train.log_every == 0) EndInterval();
-  if (counters_.step % config_.train.checkpoint_every == 0) SaveCheckpoint();
+  if (counters_.step % config_.train.checkpoint_every == 0 ||
+      Now() - last_checkpoint_ >= config_.real.checkpoint_seconds)
+    SaveCheckpoint();
 }
 
 void RealTimeTrainer::Update() {
@@ -308,6 +348,10 @@ nlohmann::json RealTimeTrainer::TimingJson() const {
   j["control_steps"] = t.steps;
   j["missed_deadlines"] = t.missed_deadlines;
   j["updates_per_step"] = UpdatesPerStep();
+  j["updates"] = counters_.updates - session_start_updates_;
+  j["learning_steps"] = std::max<int64_t>(
+      0, counters_.step - std::max<int64_t>(session_start_step_, config_.train.start_training));
+  j["sessions"] = 1;
   j["driver"] = DriverJson(driver_counters());
   return j;
 }
@@ -320,17 +364,34 @@ void RealTimeTrainer::SaveCheckpoint() {
   s["step"] = counters_.step;
   AddCounters(counters_, s);
   AddLearningState(soft_limit_, surprise_, interval_, s);
-  s["timing"] = TimingJson();
+  s["timing"] = TimingJson();  // this session's
+  s["timing_total"] = SumSessions(earlier_sessions_, s["timing"]);
   checkpoints_.Save(counters_.step, [&](const std::filesystem::path& dir) {
     SaveLearnerFiles(dir, *agent_, buffer_, nullptr, s);
   });
+  last_checkpoint_ = Now();
+}
+
+void RealTimeTrainer::BringToRest() {
+  static const std::atomic<bool> kNever{false};
+  const std::atomic<bool>& skip = options_.skip_rest != nullptr ? *options_.skip_rest : kNever;
+  log_("bringing the robot to rest: a sit-down in progress finishes, then damping until it is still" +
+       std::string(options_.skip_rest != nullptr ? " (Ctrl-C again skips this)" : ""));
+  if (robot_.driver().ComeToRest(skip)) {
+    log_("the robot is at rest");
+  } else {
+    log_(skip.load()
+             ? "skipped waiting for the robot to come to rest: it may still be moving"
+             : "the robot was not still within real.rest_timeout (or stopped answering); it is damped");
+  }
 }
 
 void RealTimeTrainer::Finish() {
   WriteFinalFolder(run_dir_, counters_.step,
                    [this](const std::filesystem::path& folder) { SaveAgentNetworks(*agent_, folder); });
   nlohmann::json summary = RunSummary(counters_, soft_limit_, config_.limits);
-  summary.update(TimingJson());
+  // the whole run's counters, summed over its sessions (each checkpoint's state.json keeps its session's)
+  summary.update(SumSessions(earlier_sessions_, TimingJson()));
   WriteFileAtomically(run_dir_ / kSummaryFile, summary.dump(2) + "\n");
 }
 

@@ -45,6 +45,8 @@ struct RealTimeOptions {
   // --auto-reset: after a fall, a watchdog or the power limit, wait for the robot to be standing (the
   // emulator stands itself up) instead of asking the operator; a hot joint or the emergency stop still ask.
   bool auto_reset = false;
+  // Set (by a second Ctrl-C) to cut short the robot's coming to rest before the program exits.
+  const std::atomic<bool>* skip_rest = nullptr;
 };
 
 // The run stopped because the link to the robot cannot keep an episode going; the message gives the
@@ -107,6 +109,8 @@ class RealTimeTrainer {
   void Update();
   void EndInterval();
   void SaveCheckpoint();
+  // Sits a hot robot down, then damps until it is still, before the run lets go of it (RealTimeOptions).
+  void BringToRest();
   void ShowProgress(bool force);
   // Agent updates per environment step of this session since the learning began (1 = the configured utd).
   double UpdatesPerStep() const;
@@ -159,6 +163,8 @@ class RealTimeTrainer {
   int64_t missed_deadlines_ = 0;
   int64_t session_start_step_ = 0, session_start_updates_ = 0;
   double session_start_ = 0, interval_start_ = 0, last_progress_ = 0, wall_at_session_start_ = 0;
+  double last_checkpoint_ = 0;       // Now() of the newest checkpoint (real.checkpoint_seconds)
+  nlohmann::json earlier_sessions_;  // the timing summed over the sessions before this one (null: none)
 };
 
 }  // namespace aprl

@@ -83,6 +83,10 @@ TEST(Go1LinkTest, DriverHoldsTheEmulatedRobotStanding) {
   EXPECT_EQ(e.commands.rejected(), 0u);
   EXPECT_GT(e.commands.accepted, 800u);
   EXPECT_EQ(c.interventions[Intervention::kStateTimeout], 0u);
+  // the emulator's loop asks for the same real-time priority as the driver's, and counts its late ticks
+  EXPECT_EQ(e.realtime, c.realtime);
+  std::printf("emulator: %llu late ticks of %llu\n", static_cast<unsigned long long>(e.late_ticks),
+              static_cast<unsigned long long>(e.steps));
 }
 
 TEST(Go1LinkTest, SilentRobotMeansDampingWithin25Ms) {

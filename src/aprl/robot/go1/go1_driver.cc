@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <functional>
 
 #include "aprl/core/percentile.h"
 #include "aprl/core/realtime_priority.h"
@@ -15,6 +17,9 @@ constexpr size_t kDelayWindow = 40000;   // states kept for the percentiles (40 
 // Two quartz clocks drift apart by well under 100 ppm, so the delay's floor may rise that fast and no faster:
 // a delay that builds up within minutes stays visible.
 constexpr double kClockDrift = 1e-4;
+// Coming to rest: the joints count as still below this speed, for this long.
+constexpr double kRestSpeed = 0.05;      // rad/s
+constexpr double kRestSeconds = 0.5;     // s
 // A backwards tick after this long without an accepted state is a restarted robot, not a replay.
 constexpr double kTickRestartSeconds = 1.0;
 
@@ -289,6 +294,51 @@ void Go1Driver::Relax() {
   if (mode != DriverMode::kActive && mode != DriverMode::kHolding) return;  // a stop stays what it is
   stop_reason_.reset();
   mode_ = DriverMode::kDamping;
+}
+
+bool Go1Driver::JointsStill() const {
+  if (!state_) return false;
+  for (int j = 0; j < kNumJoints; ++j)
+    if (std::abs(state_->motors[j].dq) > kRestSpeed) return false;
+  return true;
+}
+
+bool Go1Driver::ComeToRest(const std::atomic<bool>& skip) {
+  auto wait = [this, &skip](const std::function<bool()>& done, double timeout) {
+    const double give_up = Now() + timeout;
+    while (!skip.load() && Now() < give_up) {
+      {
+        std::lock_guard lock(mutex_);
+        if (done()) return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return false;
+  };
+  const double sit = settings_.safety.sit_seconds;
+  // a sit-down in progress ends in the sitting pose first: damping half-way would drop the robot
+  wait([this, sit] { return mode_.load() != DriverMode::kSitting || Now() - stop_time_ >= sit; }, sit + 0.1);
+  if (skip.load()) return false;
+  {
+    std::lock_guard lock(mutex_);
+    if (mode_.load() != DriverMode::kWaiting) mode_ = DriverMode::kDamping;  // the stop's reason is kept
+  }
+  double still_since = -1;
+  bool silent = false;
+  const bool settled = wait(
+      [this, &still_since, &silent] {
+        const double now = Now();
+        silent = now - state_time_ > kTickRestartSeconds;  // a robot that stopped answering
+        if (silent) return true;
+        if (!JointsStill()) {
+          still_since = -1;
+          return false;
+        }
+        if (still_since < 0) still_since = now;
+        return now - still_since >= kRestSeconds;
+      },
+      settings_.safety.rest_timeout);
+  return settled && !silent;
 }
 
 std::optional<Intervention> Go1Driver::stop_reason() const {

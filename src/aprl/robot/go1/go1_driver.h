@@ -92,6 +92,10 @@ class Go1Driver {
   // Damping at the trainer's request, between episodes while the operator resets the robot (not a safety
   // intervention); ClearStop ends it.
   void Relax();
+  // Brings the robot to rest before the program lets go of it: finishes a sit-down in progress, then damps
+  // and keeps damping until every joint has been still for half a second (at most rest_timeout). Returns
+  // early, false, when `skip` becomes true or no state arrives; true once the robot is at rest.
+  bool ComeToRest(const std::atomic<bool>& skip);
   // What caused the current damping or sitting stop: nullopt while moving or after Relax.
   std::optional<Intervention> stop_reason() const;
   DriverCounters counters() const;
@@ -103,6 +107,8 @@ class Go1Driver {
   void Cycle(double now);
   void ReceiveStates(double now);
   JointVector MeasuredPose() const;
+  // Whether the newest state shows every joint slower than the rest speed (mutex held).
+  bool JointsStill() const;
   // The policy's target blended in from the previous one over control_dt (mutex held).
   JointVector BlendedTarget(double now) const;
   // The joint targets of this cycle in the current mode, or nullopt for damping.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "aprl/core/realtime_priority.h"
 #include "aprl/robot/go1/foot_force.h"
 
 namespace aprl {
@@ -48,12 +49,22 @@ void Go1Emulator::Stop() {
 }
 
 void Go1Emulator::Loop() {
+  if (settings_.realtime_priority > 0) {
+    const bool granted = SetRealtimePriority(settings_.realtime_priority);
+    std::lock_guard lock(mutex_);
+    counters_.realtime = granted;
+  }
   const auto start = std::chrono::steady_clock::now();
   const double period = 1.0 / settings_.state_hz;
   for (int64_t k = 0; running_; ++k) {
     std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                               std::chrono::duration<double>(k * period)));
-    Tick(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (now - k * period > period) {
+      std::lock_guard lock(mutex_);
+      ++counters_.late_ticks;
+    }
+    Tick(now);
   }
 }
 
@@ -134,13 +145,23 @@ void Go1Emulator::Tick(double now) {
   }
 }
 
+bool Go1Emulator::Limp() const {
+  bool limp = command_.has_value();
+  for (int j = 0; limp && j < kNumJoints; ++j) limp = command_->motors[j].kp == 0;
+  return limp;
+}
+
+bool Go1Emulator::Damped() const {
+  std::lock_guard lock(mutex_);
+  return !command_ || Limp();
+}
+
 void Go1Emulator::ResetIfFallen(double now) {
   const std::array<float, 3> rpy = RollPitchYaw(reading_.orientation);
   const double limit = settings_.fallen_tilt * std::numbers::pi / 180;
   const bool lying = robot_.trunk_position().z() < settings_.fallen_height;
   // the controller let go (no position gain on any leg motor: damping): the operator picks the robot up
-  bool limp = command_.has_value();
-  for (int j = 0; limp && j < kNumJoints; ++j) limp = command_->motors[j].kp == 0;
+  const bool limp = Limp();
   if (std::abs(rpy[0]) < limit && std::abs(rpy[1]) < limit && !lying && !limp) {
     fallen_since_ = -1;
     return;

@@ -38,6 +38,9 @@ struct EmulatorSettings {
   size_t state_size = go1::kStateSize;
   SimSettings sim;  // physics_dt is set to the state period
   double state_hz = 1000;
+  // SCHED_FIFO priority of the 1 kHz loop (0: normal scheduling): like the driver's, so the learner's load
+  // does not stall the robot's side of the link
+  int realtime_priority = 80;
   double joint_temperature = 35;  // °C reported normally
   EmulatorFaults faults;
   // stand the robot up by itself (as an operator would) after it has lain fallen or limp for reset_after:
@@ -56,6 +59,8 @@ struct EmulatorCounters {
   PacketCounters commands;  // command packets accepted and refused
   uint64_t steps = 0;
   uint64_t auto_resets = 0;
+  uint64_t late_ticks = 0;  // the loop woke more than a state period late (its states then left in a burst)
+  bool realtime = false;    // the loop got its SCHED_FIFO priority
   double forward_distance = 0;  // m: ∫ true body-frame x velocity dt, the ground truth of the trainer's
                                 // velocity estimate
 };
@@ -75,6 +80,8 @@ class Go1Emulator {
   // The simulator's true reading (ground truth for the velocity estimator).
   RobotState TrueState() const;
   // Trunk height above the start, m (to see falls).
+  // Whether the latest command has no position gain on any leg motor (damping, or nothing commanded yet).
+  bool Damped() const;
   double TrunkHeight() const;
   EmulatorCounters counters() const;
   uint16_t port() const { return socket_.local_port(); }
@@ -87,6 +94,7 @@ class Go1Emulator {
   void SendState(std::vector<uint8_t> packet, double now);
   // --auto-reset: stands the robot up once it has lain fallen for reset_after.
   void ResetIfFallen(double now);
+  bool Limp() const;  // the latest command has no position gain on any leg motor (mutex held)
 
   EmulatorSettings settings_;
   UdpSocket socket_;

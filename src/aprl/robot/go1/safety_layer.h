@@ -28,6 +28,7 @@ struct Go1SafetySettings {
   double target_timeout = 0.200;  // s without a new policy target: damping
   double damping_kd = 3.0;        // N·m·s/rad of the damping command
   double sit_seconds = 2.0;       // time to move to the sitting pose
+  double rest_timeout = 10.0;     // s the program's exit waits, damping, for the robot to be still
 };
 
 // What made the safety layer step in; each kind has its counter.
