@@ -60,7 +60,7 @@ ProbeReport ProbeGo1(const ProbeSettings& settings) {
   UdpSocket socket(settings.local_port);
   socket.SetPeer(settings.robot_host, settings.robot_port);
   // every motor idle: mode 0, no gain, no torque; the robot answers commands, so it must get some
-  const std::vector<uint8_t> idle = EncodeLowCommand(LowCommand{});
+  const CommandPacket idle = EncodeLowCommand(LowCommand{});
   ProbeReport r;
   std::optional<uint32_t> first_tick, last_tick;
   double first_time = 0, last_time = 0;
