@@ -98,7 +98,14 @@ void ExpectCriticGradientsMatch(bool renormalising) {
     return sum;
   };
   EXPECT_NEAR(loss(), analytic_loss, 1e-5 * analytic_loss);
-  testing::ExpectParameterGradientsMatch(CriticParameters(critics), loss);
+  // After the warm-up the loss is a float sum through three renormalisations with large shifts (r and d at
+  // their clips), whose rounding depends on the order of the products' sums, so on the processor: on an
+  // AVX-512 host it reached 1.9e-3 on a gradient of 0 at the step of 1e-3 (a wider step meets more ReLU
+  // kinks). The absolute floor covers that noise; the relative tolerance and the directional derivative
+  // below still check every gradient of any size.
+  testing::GradientCheckOptions options;
+  if (renormalising) options.absolute_tolerance = 4e-3;
+  testing::ExpectParameterGradientsMatch(CriticParameters(critics), loss, options);
   testing::ExpectDirectionalDerivativeMatches(CriticParameters(critics), loss);
 }
 
