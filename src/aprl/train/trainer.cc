@@ -40,13 +40,13 @@ Trainer::Trainer(const Config& config, const std::filesystem::path& run_dir,
       robot_(ResolvedSim(config), config.robot, static_cast<uint64_t>(config.run.seed)),
       task_(robot_, config.task, config.reward, config.robot.control_dt,
             static_cast<uint64_t>(config.run.seed)),
-      agent_(MakeAgent(ObservationDim(config.task.hold_heading), kActionDim, config.agent,
+      agent_(MakeAgent(task_.observation_dim(), kActionDim, config.agent,
                        static_cast<uint64_t>(config.run.seed))),
-      buffer_(config.agent.replay_capacity, ObservationDim(config.task.hold_heading), kActionDim,
+      buffer_(config.agent.replay_capacity, task_.observation_dim(), kActionDim,
               static_cast<uint64_t>(config.run.seed)),
       soft_limit_(config.limits),
       action_limits_(RunActionLimits(config.limits, task_.action_pipeline().rescale())),
-      surprise_(config.limits, ObservationDim(config.task.hold_heading)),
+      surprise_(config.limits, task_.observation_dim()),
       warmup_rng_(static_cast<uint64_t>(config.run.seed), "warmup"),
       checkpoints_(run_dir, config.train.keep_checkpoints),
       progress_(terminal) {
@@ -240,7 +240,7 @@ void Trainer::CheckState(const nlohmann::json& s) const {
   }
   if (s.value("real_time", false)) throw InputError("a checkpoint of `aprl robot`, not of `aprl train`");
   const size_t observation = s.at("observation").size();
-  const int expected = ObservationDim(config_.task.hold_heading);
+  const int expected = task_.observation_dim();
   if (observation != static_cast<size_t>(expected)) {
     throw InputError("the observation has " + std::to_string(observation) + " values, this task has " +
                      std::to_string(expected) + " (task.hold_heading adds 2)");
