@@ -1,5 +1,6 @@
 #include "aprl/robot/go1/go1_probe.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -30,8 +31,7 @@ std::string Format(const char* format, auto... values) {
 }
 
 // The readings that a robot at rest must show; each problem in one sentence.
-void CheckReadings(const LowState& s, std::vector<std::string>& problems) {
-  const auto& a = s.imu.accelerometer;
+void CheckReadings(const LowState& s, const std::array<double, 3>& a, std::vector<std::string>& problems) {
   const double g = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
   if (std::abs(g - kGravity) > kGravityTolerance)
     problems.push_back(Format("the accelerometer reads %.2f m/s², not gravity (9.81): is the IMU alive?", g));
@@ -92,11 +92,14 @@ ProbeReport ProbeGo1(const ProbeSettings& settings) {
       }
       last_tick = state->tick;
       last_time = now;
+      for (int i = 0; i < 3; ++i) r.mean_accelerometer[i] += state->imu.accelerometer[i];
       r.last = std::move(state);
     }
     std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(period * (k + 1)));
   }
   r.seconds = settings.seconds;
+  const uint64_t valid = r.full.accepted + r.short_form.accepted - r.stale;
+  for (double& a : r.mean_accelerometer) a /= static_cast<double>(std::max<uint64_t>(1, valid));
   if (r.full.accepted > 0 || r.short_form.accepted > 0)
     r.layout = r.full.accepted >= r.short_form.accepted ? go1::kStateSize : go1::kStateSizeShort;
   if (last_time > first_time) r.tick_rate_hz = (*last_tick - *first_tick) / (last_time - first_time);
@@ -138,7 +141,7 @@ ProbeReport ProbeGo1(const ProbeSettings& settings) {
   if (r.stale > 0)
     problems.push_back(Format("%llu states came with an old tick (replayed or reordered)",
                               static_cast<unsigned long long>(r.stale)));
-  if (r.last) CheckReadings(*r.last, problems);
+  if (r.last) CheckReadings(*r.last, r.mean_accelerometer, problems);
   return r;
 }
 

@@ -3,6 +3,7 @@
 // the tick rate and the readings, and ends with a verdict. Nothing here can move the robot.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -23,14 +24,17 @@ struct ProbeSettings {
 };
 
 struct ProbeReport {
-  double seconds = 0;                 // listened
-  uint64_t packets = 0;               // datagrams received
-  PacketCounters full, short_form;    // each packet checked as an 820- and as an 807-byte state
-  std::optional<size_t> layout;       // the state size that matched (820 or 807), if any did
-  double tick_rate_hz = 0;            // robot ticks per second of our clock over the valid states
-  uint64_t tick_gaps = 0;             // ticks skipped between valid states
-  uint64_t stale = 0;                 // valid states whose tick was not newer than the one before
-  std::optional<LowState> last;       // the newest valid state
+  double seconds = 0;               // listened
+  uint64_t packets = 0;             // datagrams received
+  PacketCounters full, short_form;  // each packet checked as an 820- and as an 807-byte state
+  std::optional<size_t> layout;     // the state size that matched (820 or 807), if any did
+  double tick_rate_hz = 0;          // robot ticks per second of our clock over the valid states
+  uint64_t tick_gaps = 0;           // ticks skipped between valid states
+  uint64_t stale = 0;               // valid states whose tick was not newer than the one before
+  std::optional<LowState> last;     // the newest valid state
+  // m/s², the mean over the valid states: gravity for a robot that starts and ends the listen at rest, even
+  // if it moved (a single reading of a robot settling onto the floor can be far from it)
+  std::array<double, 3> mean_accelerometer{};
   std::vector<std::string> problems;  // what looked wrong, one sentence each; empty: all good
 
   bool ok() const { return layout.has_value() && problems.empty(); }
