@@ -116,6 +116,10 @@ TEST(ConfigTest, FileErrorsNameTheFile) {
 TEST(ConfigTest, CrossKeyChecks) {
   EXPECT_THAT(ErrorOf({}, {"sim.physics_dt=0.003"}), HasSubstr("not a multiple of sim.physics_dt"));
   EXPECT_THAT(ErrorOf({}, {"task.filter_cutoff_hz=12"}), HasSubstr("Nyquist"));
+  EXPECT_THAT(ErrorOf({}, {"real.velocity_source=\"odometry\""}),
+              HasSubstr("real.velocity_source = \"odometry\" needs real.odometry_port (1-65535)"));
+  EXPECT_EQ(ErrorOf({}, {"real.velocity_source=\"odometry\"", "real.odometry_port=9870"}), "");
+  EXPECT_THAT(ErrorOf({}, {"real.velocity_source=\"camera\""}), HasSubstr("estimator"));
 }
 
 TEST(ConfigTest, ResolvedTomlLoadsBackIdentically) {

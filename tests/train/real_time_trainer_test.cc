@@ -22,15 +22,21 @@ namespace {
 using ::testing::HasSubstr;
 
 // The emulator stands the robot up after falls, as --auto-reset does.
+// With an odometry port it publishes its truth there at 100 Hz, losing `odometry_loss` of the samples.
 struct Emulator {
-  explicit Emulator(double packet_loss = 0) : emulator(Settings(packet_loss)) { emulator.Start(); }
+  explicit Emulator(double packet_loss = 0, uint16_t odometry_port = 0, double odometry_loss = 0)
+      : emulator(Settings(packet_loss, odometry_port, odometry_loss)) {
+    emulator.Start();
+  }
   ~Emulator() { emulator.Stop(); }
-  static EmulatorSettings Settings(double packet_loss) {
+  static EmulatorSettings Settings(double packet_loss, uint16_t odometry_port = 0, double odometry_loss = 0) {
     EmulatorSettings e;
     e.port = 0;
     e.sim.scene = std::string(APRL_SOURCE_DIR) + "/assets/go1/scene_flat.xml";
     e.auto_reset = true;
     e.faults.packet_loss = packet_loss;
+    e.odometry.port = odometry_port;
+    e.odometry.loss = odometry_loss;
     return e;
   }
   Go1Emulator emulator;
@@ -219,6 +225,61 @@ TEST(RealTimeTrainerTest, ALinkThatCannotHoldAnEpisodeStopsTheRunWithItsLoss) {
   }
   // every stop is logged, also those --auto-reset recovered from without the operator
   EXPECT_THAT(log, ::testing::Contains(HasSubstr("state_timeout")));
+}
+
+uint16_t FreePort() { return UdpSocket(0).local_port(); }
+
+TEST(RealTimeTrainerTest, LearnsOnOdometryAndMeasuresTheEstimatorAgainstIt) {
+  const uint16_t port = FreePort();
+  Emulator e(0, port, /*odometry_loss=*/0.1);
+  const Config config = RunFor(
+      e.emulator, 200, {"real.velocity_source=odometry", "real.odometry_port=" + std::to_string(port)});
+  const std::filesystem::path dir = FreshDir("real_time_odometry");
+  const std::atomic<bool> stop{false};
+  std::vector<std::string> log;
+  const Trained t = Train(config, dir, stop, nullptr, false, &log);
+  ASSERT_TRUE(t.complete);
+  const nlohmann::json odometry = ReadJson(dir / kSummaryFile)["odometry"];
+  EXPECT_GT(odometry["received"].get<int64_t>(), 200 * 5 * 0.8);  // 100 Hz less the lost tenth, ≥ 10 s
+  EXPECT_EQ(odometry["missing"].get<int64_t>(), 0);               // a 100 ms gap needs 10 losses in a row
+  EXPECT_EQ(odometry["episodes_ended"].get<int64_t>(), 0);
+  EXPECT_GE(odometry["estimator_error_m_s"]["samples"].get<int64_t>(), 200);
+  EXPECT_EQ(odometry["estimator_error_m_s"]["rmse"].size(), 3u);
+  EXPECT_THAT(log, ::testing::Contains(HasSubstr("the velocity estimator against odometry over")));
+}
+
+TEST(RealTimeTrainerTest, OdometryThatStopsEndsTheEpisodeAndThenTheRun) {
+  const uint16_t port = FreePort();
+  Emulator e;
+  std::atomic<bool> publishing{true};
+  std::thread tracker([&] {  // a tracker that sends the truth for 4 s, then dies
+    OdometryStreamSettings settings;
+    settings.port = port;
+    OdometryPublisher publisher(settings);
+    const auto start = std::chrono::steady_clock::now();
+    for (double now = 0; publishing && now < 4.0;
+         now = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) {
+      publisher.Tick(now, e.emulator.TrueState().body_velocity, Eigen::Vector3d::Zero(), {1, 0, 0, 0});
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  });
+  const Config config = RunFor(e.emulator, 2000,
+                               {"real.velocity_source=odometry", "real.odometry_port=" + std::to_string(port),
+                                "real.max_short_episodes=2", "real.first_state_timeout=0.5"});
+  const std::filesystem::path dir = FreshDir("real_time_odometry_stops");
+  const std::atomic<bool> stop{false};
+  std::vector<std::string> log;
+  try {
+    Train(config, dir, stop, nullptr, false, &log);
+    ADD_FAILURE() << "the run went on";
+  } catch (const RobotLinkFailure& failure) {
+    EXPECT_THAT(failure.what(), HasSubstr("2 episodes in a row ended within a second"));
+    EXPECT_THAT(failure.what(), HasSubstr("the odometry stream on UDP port " + std::to_string(port)));
+  }
+  publishing = false;
+  tracker.join();
+  EXPECT_THAT(log,
+              ::testing::Contains(HasSubstr("no odometry within real.odometry_timeout = 0.1 s at step")));
 }
 
 TEST(RealTimeTrainerTest, TheOperatorIsToldWhenTheRobotStoppedAnswering) {

@@ -20,6 +20,7 @@ struct EmulateOptions {
   bool short_state = false;
   double seconds = 0;
   double latency_ms = 0;
+  double odometry_latency_ms = 0;
 };
 
 // One line of counters; `since` holds the previous line's time and distance (for the mean true velocity).
@@ -38,6 +39,11 @@ void PrintCounters(const Go1Emulator& emulator, double seconds, std::pair<double
       static_cast<unsigned long long>(c.commands.rejected()), emulator.TrunkHeight(),
       static_cast<unsigned long long>(c.auto_resets), static_cast<unsigned long long>(c.late_ticks),
       c.realtime ? " (SCHED_FIFO)" : "", velocity);
+  if (c.odometry.sent + c.odometry.lost > 0) {
+    std::printf("  odometry: %llu samples sent, %llu lost\n",
+                static_cast<unsigned long long>(c.odometry.sent),
+                static_cast<unsigned long long>(c.odometry.lost));
+  }
   std::fflush(stdout);
 }
 
@@ -70,6 +76,19 @@ void AddEmulateGo1Command(CLI::App& app) {
   command->add_option("--hot-temperature", f.hot_temperature, "°C it reports (default 70)");
   command->add_flag("--auto-reset", o->emulator.auto_reset,
                     "stand the robot up (as an operator would) 1 s after it has fallen");
+  OdometryStreamSettings& odometry = o->emulator.odometry;
+  command->add_option("--odometry-port", odometry.port,
+                      "publish the true trunk velocity and pose to this UDP port (real.odometry_port)");
+  command->add_option("--odometry-host", odometry.host,
+                      "IPv4 address the odometry goes to (default 127.0.0.1)");
+  command->add_option("--odometry-hz", odometry.hz, "odometry samples per second (default 100)")
+      ->check(CLI::Range(1.0, 1000.0));
+  command->add_option("--odometry-noise", odometry.noise, "σ of the odometry velocity's noise, m/s")
+      ->check(CLI::Range(0.0, 10.0));
+  command->add_option("--odometry-latency-ms", o->odometry_latency_ms, "odometry samples leave this late, ms")
+      ->check(CLI::Range(0.0, 1000.0));
+  command->add_option("--odometry-loss", odometry.loss, "share of odometry samples lost, 0..1")
+      ->check(CLI::Range(0.0, 1.0));
   command->callback([o] {
     const Config config = LoadConfig(o->config);
     EmulatorSettings settings = o->emulator;
@@ -77,11 +96,17 @@ void AddEmulateGo1Command(CLI::App& app) {
     settings.sim.scene = ResolveDataPath(config.sim.scene).string();
     settings.state_size = o->short_state ? go1::kStateSizeShort : go1::kStateSize;
     settings.faults.extra_latency = o->latency_ms / 1000;
+    settings.odometry.latency = o->odometry_latency_ms / 1000;
     Go1Emulator emulator(settings);
     const std::atomic<bool>& stop = InstallStopSignals();
     emulator.Start();
     std::cout << "emulated Go1 on UDP port " << emulator.port() << " (" << settings.state_size
-              << "-byte states at 1 kHz); Ctrl-C stops" << std::endl;
+              << "-byte states at 1 kHz)";
+    if (settings.odometry.port != 0) {
+      std::cout << "; odometry to " << settings.odometry.host << ":" << settings.odometry.port << " at "
+                << settings.odometry.hz << " Hz";
+    }
+    std::cout << "; Ctrl-C stops" << std::endl;
     const auto start = std::chrono::steady_clock::now();
     double elapsed = 0;
     std::pair<double, double> since{0, 0};

@@ -259,6 +259,13 @@ void AddRealKeys(ConfigSchema& s, RealSettings& c) {
             "add gyro × foot position to the leg-kinematics velocity");
   s.AddDouble("real.estimator_support_fraction", &c.estimator_support_fraction, 0.0, 2.0,
               "share of the weight on the feet below which the trunk rests on the ground; 0 = off");
+  s.AddString("real.velocity_source", &c.velocity_source, {"estimator", "odometry"},
+              "body velocity from the Kalman estimator or the odometry stream");
+  s.AddInt("real.odometry_port", &c.odometry_port, 0, 65535, "UDP port of the odometry stream (0: none)");
+  s.AddDouble("real.odometry_timeout", &c.odometry_timeout, 0.005, 10.0,
+              "newest odometry older than this at a control step ends the episode, s");
+  s.AddBool("real.odometry_from_pose", &c.odometry_from_pose,
+            "differentiate the odometry's pose even when it carries a velocity");
   s.AddDouble("real.max_updates_per_step", &c.max_updates_per_step, 0.0, 1000.0,
               "learner ceiling in agent updates per environment step; 0 = none");
   s.AddDouble("real.reset_timeout", &c.reset_timeout, 0.1, 3600.0,
@@ -409,6 +416,12 @@ void ValidateConfig(const Config& config) {
     throw InputError("real.state_size = " + std::to_string(state_size) + " is not a Go1 state length: use " +
                      std::to_string(go1::kStateSize) + " (the default) or " +
                      std::to_string(go1::kStateSizeShort));
+  }
+  if (config.real.velocity_source == "odometry" && config.real.odometry_port == 0) {
+    throw InputError(
+        "real.velocity_source = \"odometry\" needs real.odometry_port (1-65535): the UDP port the tracker's "
+        "odometry stream arrives on (docs/real_robot.md, \"Odometry\"); or use real.velocity_source = "
+        "\"estimator\"");
   }
 }
 

@@ -30,6 +30,14 @@ struct RealSettings {
   // below this share of the robot's weight on the feet (with gravity felt) the trunk rests on the ground and
   // the legs' velocity is taken as zero (see VelocityEstimatorSettings); 0 = off, the released estimator
   double estimator_support_fraction = 0.5;
+  // the body velocity of the observation and reward: "estimator" (the Kalman filter above, from the robot's
+  // own sensors) or "odometry" (an external tracker's stream on odometry_port: docs/real_robot.md)
+  std::string velocity_source = "estimator";
+  // UDP port the odometry stream arrives on; 0: none. With the estimator as the source, a stream still
+  // measures the estimator's error (summary.json, "odometry")
+  int odometry_port = 0;
+  double odometry_timeout = 0.1;  // s: a control step whose newest odometry is older ends the episode
+  bool odometry_from_pose = false;  // differentiate the stream's pose even when it carries a velocity
   // the learner's ceiling, in agent updates (each utd critic steps of the learner) per environment step: it
   // updates as fast as it can up to this, so it never trains harder on the data than the method's ratio (e.g.
   // while the robot waits for the operator); 0 = no ceiling

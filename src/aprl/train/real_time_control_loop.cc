@@ -45,15 +45,12 @@ void RealTimeTrainer::ControlLoop(const std::atomic<bool>& stop) {
   while (observation && !Halted(stop) && control_step_.load() < config_.train.steps) {
     const bool paused = driver.paused();
     const bool stopped = driver.mode() == DriverMode::kDamping || driver.mode() == DriverMode::kSitting;
+    if (OdometryGap()) {
+      observation = StartEpisode("", stop);
+      continue;
+    }
     if (paused || stopped) {
-      if (episode_length_ > 0) {  // the episode in progress ends here
-        Transition end;
-        end.is_step = false;
-        end.episode_end = true;
-        end.episode_return = episode_return_;
-        end.episode_length = episode_length_;
-        inbox_.Push(std::move(end));
-      }
+      EndEpisodeHere();
       if (paused) log_("paused by the remote at step " + std::to_string(control_step_.load()));
       while (driver.paused() && !Halted(stop)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (paused) log_("collecting again");
@@ -72,6 +69,10 @@ void RealTimeTrainer::ControlLoop(const std::atomic<bool>& stop) {
                              std::to_string(control_step_.load()) + "; nothing was sent to the robot");
     }
     const StepResult result = task_.Step(control_limits_.Executed(action));
+    if (OdometryGap()) {
+      observation = StartEpisode("", stop);
+      continue;
+    }
     episode_return_ += result.reward;
     ++episode_length_;
     Transition t;
@@ -131,11 +132,51 @@ std::optional<Eigen::VectorXf> RealTimeTrainer::StartEpisode(const std::string& 
   return task_.Reset();
 }
 
+void RealTimeTrainer::EndEpisodeHere() {
+  if (episode_length_ == 0) return;
+  Transition end;
+  end.is_step = false;
+  end.episode_end = true;
+  end.episode_return = episode_return_;
+  end.episode_length = episode_length_;
+  inbox_.Push(std::move(end));
+}
+
+bool RealTimeTrainer::OdometryGap() {
+  if (!robot_.odometry_missing()) return false;
+  EndEpisodeHere();
+  ++odometry_gaps_;
+  char text[200];
+  std::snprintf(text, sizeof(text),
+                "no odometry within real.odometry_timeout = %g s at step %lld: the episode ends there, "
+                "without that reading",
+                config_.real.odometry_timeout, static_cast<long long>(control_step_.load()));
+  log_(text);
+  CheckEpisodeLength("missing odometry");
+  return true;
+}
+
 void RealTimeTrainer::CheckEpisodeLength(const std::string& why) {
   const double steps_per_second = 1.0 / config_.robot.control_dt;
   short_episodes_ = episode_length_ < steps_per_second ? short_episodes_ + 1 : 0;
   if (short_episodes_ < config_.real.max_short_episodes) return;
   robot_.driver().Relax();  // the run ends here: leave the robot damped, not holding its last target
+  if (const OdometryReceiver* odometry = robot_.odometry();
+      odometry != nullptr && robot_.odometry_missing()) {
+    const OdometryCounters o = odometry->counters();
+    char text[400];
+    std::snprintf(text, sizeof(text),
+                  "%d episodes in a row ended within a second (the last by missing odometry after %d steps): "
+                  "the odometry stream on UDP port %u had no sample within real.odometry_timeout = %g s at "
+                  "%llu of %llu control steps (%llu samples received, %llu refused, %llu stale); check the "
+                  "tracker's bridge (real.max_short_episodes = %d)",
+                  short_episodes_, episode_length_, static_cast<unsigned>(odometry->port()),
+                  config_.real.odometry_timeout, static_cast<unsigned long long>(o.missing),
+                  static_cast<unsigned long long>(o.taken), static_cast<unsigned long long>(o.received),
+                  static_cast<unsigned long long>(o.refused), static_cast<unsigned long long>(o.stale),
+                  config_.real.max_short_episodes);
+    throw RobotLinkFailure(text);
+  }
   const DriverCounters c = robot_.driver().counters();
   const double expected = static_cast<double>(c.received.accepted + c.dropped);
   char text[320];

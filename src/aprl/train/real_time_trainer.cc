@@ -59,6 +59,27 @@ nlohmann::json DriverJson(const DriverCounters& c) {
   return j;
 }
 
+// The odometry stream's counters and the estimator's error against it (error figures of this session).
+nlohmann::json OdometryJson(const OdometryCounters& c, const EstimatorError& e, int64_t gaps) {
+  nlohmann::json j;
+  j["received"] = c.received;
+  j["refused"] = c.refused;
+  j["stale"] = c.stale;
+  j["control_steps"] = c.taken;
+  j["missing"] = c.missing;
+  j["episodes_ended"] = gaps;
+  j["age_p50_ms"] = c.age_p50_ms;
+  j["age_p99_ms"] = c.age_p99_ms;
+  j["age_max_ms"] = c.age_max_ms;
+  nlohmann::json error;
+  error["samples"] = e.samples;
+  const Eigen::Vector3d bias = e.bias(), rmse = e.rmse();
+  error["bias"] = {bias.x(), bias.y(), bias.z()};
+  error["rmse"] = {rmse.x(), rmse.y(), rmse.z()};
+  j["estimator_error_m_s"] = error;
+  return j;
+}
+
 // The timing of two sessions as one: counts add, the "_ms" figures (percentiles and maxima of a session)
 // and the peak power keep the worse, the updates per step follow from the summed updates and steps.
 nlohmann::json SumSessions(const nlohmann::json& before, const nlohmann::json& session) {
@@ -114,6 +135,11 @@ Go1RealSettings RealRobotSettings(const Config& config) {
   d.estimator.support_fraction = r.estimator_support_fraction;
   s.stand_seconds = r.stand_seconds;
   s.first_state_timeout = r.first_state_timeout;
+  s.odometry = r.odometry_port != 0;
+  s.use_odometry = r.velocity_source == "odometry";
+  s.odometry_stream.port = static_cast<uint16_t>(r.odometry_port);
+  s.odometry_stream.timeout = r.odometry_timeout;
+  s.odometry_stream.from_pose = r.odometry_from_pose;
   return s;
 }
 
@@ -353,6 +379,8 @@ nlohmann::json RealTimeTrainer::TimingJson() const {
       0, counters_.step - std::max<int64_t>(session_start_step_, config_.train.start_training));
   j["sessions"] = 1;
   j["driver"] = DriverJson(driver_counters());
+  if (const OdometryReceiver* odometry = robot_.odometry())
+    j["odometry"] = OdometryJson(odometry->counters(), robot_.estimator_error(), odometry_gaps_.load());
   return j;
 }
 
@@ -393,6 +421,16 @@ void RealTimeTrainer::Finish() {
   // the whole run's counters, summed over its sessions (each checkpoint's state.json keeps its session's)
   summary.update(SumSessions(earlier_sessions_, TimingJson()));
   WriteFileAtomically(run_dir_ / kSummaryFile, summary.dump(2) + "\n");
+  if (const EstimatorError e = robot_.estimator_error(); e.samples > 0) {
+    const Eigen::Vector3d bias = e.bias(), rmse = e.rmse();
+    char text[240];
+    std::snprintf(
+        text, sizeof(text),
+        "the velocity estimator against odometry over %lld control steps: error bias %+.3f %+.3f %+.3f "
+        "m/s, rms %.3f %.3f %.3f m/s (x, y, z)",
+        static_cast<long long>(e.samples), bias.x(), bias.y(), bias.z(), rmse.x(), rmse.y(), rmse.z());
+    log_(text);
+  }
 }
 
 void RealTimeTrainer::ShowProgress(bool force) {

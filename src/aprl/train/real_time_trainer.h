@@ -100,6 +100,11 @@ class RealTimeTrainer {
   void CheckEpisodeLength(const std::string& why);
   // "; the robot stopped answering ..." when no valid state is arriving, else "".
   std::string SilenceNote() const;
+  // Ends the episode in progress in the learner's inbox (its last step was the last one stored).
+  void EndEpisodeHere();
+  // With real.velocity_source = "odometry": whether the last reading had no fresh odometry; if so the
+  // episode ends there without that reading, counted and logged (a run of them stops the run).
+  bool OdometryGap();
 
   // learner thread
   void LearnerLoop();
@@ -135,6 +140,7 @@ class RealTimeTrainer {
   double episode_return_ = 0;
   int episode_length_ = 0;
   int short_episodes_ = 0;  // in a row
+  std::atomic<int64_t> odometry_gaps_{0};  // episodes ended for missing odometry
 
   // shared, none of it blocking the control thread
   PolicySnapshot snapshot_;

@@ -77,5 +77,99 @@ TEST(Go1RealTest, NoRobotIsAClearError) {
   }
 }
 
+// A free UDP port now (the emulator must know where to send odometry before the receiver exists).
+uint16_t FreePort() { return UdpSocket(0).local_port(); }
+
+// The emulator publishing its truth as odometry at 100 Hz, and a Go1Real whose velocity is that odometry.
+struct OdometryRig {
+  explicit OdometryRig(bool from_pose = false, double loss = 0)
+      : port(FreePort()), emulator(EmulatorAt(port, loss)), robot(RealFor(emulator, port, from_pose)) {
+    emulator.Start();
+  }
+  ~OdometryRig() {
+    robot.driver().Stop();
+    emulator.Stop();
+  }
+  static EmulatorSettings EmulatorAt(uint16_t port, double loss) {
+    EmulatorSettings e = Rig::EmulatorAt();
+    e.odometry.port = port;
+    e.odometry.loss = loss;
+    return e;
+  }
+  static Go1RealSettings RealFor(const Go1Emulator& emulator, uint16_t port, bool from_pose) {
+    Go1RealSettings s = Rig::RealFor(emulator);
+    s.odometry = s.use_odometry = true;
+    s.odometry_stream.port = port;
+    s.odometry_stream.from_pose = from_pose;
+    return s;
+  }
+  uint16_t port;
+  Go1Emulator emulator;
+  Go1Real robot;
+};
+
+// Pushes the standing robot forward with its own legs' PD: a target leaning the thighs back makes the trunk
+// move, so velocities are not all zero; checks each reading's velocity against the emulator's truth.
+void ExpectVelocityFollowsTheTruth(OdometryRig& rig, double tolerance) {
+  rig.robot.Reset(NominalPose());
+  JointVector lean = NominalPose();
+  for (int leg = 0; leg < kNumLegs; ++leg) lean[3 * leg + 1] += 0.3;
+  double largest_error = 0, largest_speed = 0;
+  for (int k = 0; k < 40; ++k) {
+    const RobotState reading = rig.robot.Act(k % 20 < 10 ? lean : NominalPose());
+    ASSERT_FALSE(rig.robot.odometry_missing()) << "step " << k;
+    const Eigen::Vector3d truth = rig.emulator.TrueState().body_velocity;
+    largest_error = std::max(largest_error, (reading.body_velocity - truth).norm());
+    largest_speed = std::max(largest_speed, truth.norm());
+  }
+  std::printf("odometry against the truth: largest error %.3f m/s at speeds up to %.3f m/s\n", largest_error,
+              largest_speed);
+  EXPECT_GT(largest_speed, 0.05);  // the trunk did move
+  EXPECT_LT(largest_error, tolerance);
+  EXPECT_EQ(rig.robot.estimator_error().samples, 41);  // the reset's reading and every step's
+  EXPECT_EQ(rig.robot.odometry()->counters().missing, 0u);
+}
+
+TEST(Go1RealTest, TheVelocityIsTheEmulatorsOdometry) {
+  OdometryRig rig;
+  // the mean of the stream's samples over the control period against the truth at its end
+  ExpectVelocityFollowsTheTruth(rig, 0.15);
+}
+
+TEST(Go1RealTest, TheOdometrysPoseDifferentiatedGivesTheVelocity) {
+  OdometryRig rig(/*from_pose=*/true);
+  ExpectVelocityFollowsTheTruth(rig, 0.15);
+}
+
+TEST(Go1RealTest, OdometryThatStopsIsMissingNotReused) {
+  OdometryRig rig;
+  rig.robot.Reset(NominalPose());
+  rig.robot.Act(NominalPose());
+  EXPECT_FALSE(rig.robot.odometry_missing());
+  rig.emulator.Stop();  // the tracker and the robot both go quiet; the odometry's timeout is the shorter
+  for (int k = 0; k < 3; ++k) rig.robot.Act(NominalPose());
+  EXPECT_TRUE(rig.robot.odometry_missing());
+  EXPECT_GE(rig.robot.odometry()->counters().missing, 1u);
+}
+
+TEST(Go1RealTest, NoOdometryIsAClearError) {
+  Rig plain;  // a robot, but nobody sends odometry
+  Go1RealSettings s = Rig::RealFor(plain.emulator);
+  s.odometry = s.use_odometry = true;
+  s.first_state_timeout = 0.2;
+  plain.robot.driver().Stop();  // one driver talks to the emulator at a time
+  Go1Real robot(s);
+  try {
+    robot.Reset(NominalPose());
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("no odometry on UDP port " + std::to_string(robot.odometry()->port())),
+        std::string::npos)
+        << e.what();
+  }
+  robot.driver().Stop();
+}
+
 }  // namespace
 }  // namespace aprl

@@ -33,6 +33,7 @@ Go1Emulator::Go1Emulator(const EmulatorSettings& settings)
       socket_(settings.port),
       robot_(AtStateRate(settings.sim, settings.state_hz), RobotSettings{}, 1),
       fault_rng_(settings.faults.seed, "emulator_faults") {
+  if (settings.odometry.port != 0) odometry_.emplace(settings.odometry);
   reading_ = robot_.Reset(NominalPose());
 }
 
@@ -136,6 +137,7 @@ void Go1Emulator::Tick(double now) {
   reading_ = robot_.StepTorque(MotorTorque(reading_));
   counters_.forward_distance += reading_.body_velocity.x() / settings_.state_hz;
   if (settings_.auto_reset) ResetIfFallen(now);
+  if (odometry_) odometry_->Tick(now, reading_.body_velocity, robot_.trunk_position(), reading_.orientation);
   ++tick_;
   ++counters_.steps;
   if (socket_.has_peer()) SendState(EncodeLowState(ToLowState(reading_, now), settings_.state_size), now);
@@ -195,7 +197,9 @@ double Go1Emulator::TrunkHeight() const {
 
 EmulatorCounters Go1Emulator::counters() const {
   std::lock_guard lock(mutex_);
-  return counters_;
+  EmulatorCounters c = counters_;
+  if (odometry_) c.odometry = odometry_->counters();
+  return c;
 }
 
 }  // namespace aprl

@@ -17,6 +17,7 @@
 #include "aprl/robot/go1/low_state.h"
 #include "aprl/robot/go1/remote_control.h"
 #include "aprl/robot/mujoco_go1.h"
+#include "aprl/robot/odometry_publisher.h"
 
 namespace aprl {
 
@@ -50,6 +51,8 @@ struct EmulatorSettings {
   double reset_after = 1.0;     // s
   double fallen_height = 0.18;  // m
   double fallen_tilt = 35.0;    // °, roll or pitch (the walking task ends episodes at 30°)
+  // the true trunk velocity and pose as a tracker would publish them (odometry.port 0: none)
+  OdometryStreamSettings odometry;
 };
 
 struct EmulatorCounters {
@@ -63,6 +66,7 @@ struct EmulatorCounters {
   bool realtime = false;    // the loop got its SCHED_FIFO priority
   double forward_distance = 0;  // m: ∫ true body-frame x velocity dt, the ground truth of the trainer's
                                 // velocity estimate
+  OdometryStreamCounters odometry;  // samples of the odometry stream sent and lost
 };
 
 class Go1Emulator {
@@ -104,6 +108,7 @@ class Go1Emulator {
   std::optional<LowCommand> command_;
   RemoteState remote_;
   Rng fault_rng_;
+  std::optional<OdometryPublisher> odometry_;
   EmulatorCounters counters_;
   std::deque<std::pair<double, std::vector<uint8_t>>> outbox_;  // packets waiting out the extra latency
   uint32_t tick_ = 0;

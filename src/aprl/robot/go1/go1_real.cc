@@ -26,6 +26,10 @@ Clock::duration Seconds(double s) {
 
 Go1Real::Go1Real(const Go1RealSettings& settings)
     : settings_(settings), driver_(WithEstimatorPeriod(settings.driver)) {
+  if (settings.odometry || settings.use_odometry) {
+    odometry_ = std::make_unique<OdometryReceiver>(settings.odometry_stream);
+    odometry_->Start();
+  }
   driver_.Start();
   start_ = deadline_ = Clock::now();
 }
@@ -34,6 +38,18 @@ RobotState Go1Real::Read() {
   const std::optional<LowState> state = driver_.LatestState();
   RobotState r = state ? ToRobotState(*state) : RobotState{};
   r.body_velocity = driver_.TakeVelocity();
+  odometry_missing_ = false;
+  if (odometry_) {
+    const std::optional<Eigen::Vector3d> truth = odometry_->TakeVelocity();
+    if (truth) {
+      std::lock_guard lock(error_mutex_);
+      estimator_error_.Add(r.body_velocity - *truth);
+    }
+    if (settings_.use_odometry) {
+      odometry_missing_ = !truth;
+      r.body_velocity = truth.value_or(Eigen::Vector3d::Zero());
+    }
+  }
   r.time = std::chrono::duration<double>(Clock::now() - start_).count();
   return r;
 }
@@ -52,8 +68,27 @@ void Go1Real::WaitForState() {
   }
 }
 
+void Go1Real::WaitForOdometry() {
+  if (!settings_.use_odometry) return;
+  const auto give_up = Clock::now() + Seconds(settings_.first_state_timeout);
+  double age = 0;
+  while (!odometry_->heard(&age) || age > settings_.odometry_stream.timeout) {
+    if (Clock::now() > give_up) {
+      if (odometry_->heard()) return;  // it has spoken before: the control steps count what is missing
+      char within[32];
+      std::snprintf(within, sizeof(within), "%g s", settings_.first_state_timeout);
+      throw std::runtime_error("no odometry on UDP port " + std::to_string(odometry_->port()) + " within " +
+                               within +
+                               "; is the tracker's bridge sending to this computer's port "
+                               "(real.odometry_port), or use real.velocity_source = \"estimator\"");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
 RobotState Go1Real::Reset(const JointVector& pose) {
   WaitForState();
+  WaitForOdometry();
   const JointVector from = ToRobotState(*driver_.LatestState()).joint_position;
   const int steps = std::max(1, static_cast<int>(settings_.stand_seconds / control_dt()));
   deadline_ = Clock::now();
@@ -63,6 +98,7 @@ RobotState Go1Real::Reset(const JointVector& pose) {
     std::this_thread::sleep_until(deadline_);
   }
   driver_.ResetVelocity();
+  if (odometry_) odometry_->Reset();
   return Read();
 }
 
