@@ -1,16 +1,23 @@
 // Control steps per second of the simulated Go1 on one core: random joint targets around the nominal pose,
 // reset after a fall, as training drives it. 20x real time at 20 Hz = 400 control steps/s.
-// Run pinned, e.g. `taskset -c 1 build/bench/robot_bench`; the times are the process's CPU time.
+// Run pinned, e.g. `taskset -c 1 build/bench/robot_bench [--scenario grass]`; the times are the process's CPU
+// time. --scenario NAME (configs/scenarios: flat, ramp, mattress, grass, frozen_joint) benchmarks that
+// scenario's scene and sim keys; the default is the training scene of configs/aprl.toml.
 #include <benchmark/benchmark.h>
 
+#include <cstring>
+#include <iostream>
 #include <string>
 
 #include "aprl/core/random.h"
 #include "aprl/robot/go1_constants.h"
 #include "aprl/robot/mujoco_go1.h"
+#include "aprl/train/scenario.h"
 
 namespace aprl {
 namespace {
+
+SimSettings scenario_sim;  // the sim keys of --scenario (the defaults without it)
 
 void RunRandomTargets(benchmark::State& state, const SimSettings& settings) {
   SimSettings sim = settings;
@@ -39,12 +46,12 @@ void RunRandomTargets(benchmark::State& state, const SimSettings& settings) {
   state.counters["substeps"] = robot.substeps();
 }
 
-// The defaults (configs/aprl.toml).
-void BM_MujocoGo1Act(benchmark::State& state) { RunRandomTargets(state, SimSettings{}); }
+// The defaults (configs/aprl.toml), in the --scenario's scene.
+void BM_MujocoGo1Act(benchmark::State& state) { RunRandomTargets(state, scenario_sim); }
 
 // The reference's contact solver settings at our 2 ms step: 5 noslip passes, impratio 100, tolerance 1e-8.
 void BM_MujocoGo1ActReferenceSolver(benchmark::State& state) {
-  SimSettings sim;
+  SimSettings sim = scenario_sim;
   sim.noslip_iterations = 5;
   sim.impratio = 100;
   sim.solver_tolerance = 1e-8;
@@ -53,7 +60,7 @@ void BM_MujocoGo1ActReferenceSolver(benchmark::State& state) {
 
 // The defaults at the reference's 5 ms physics step (10 substeps).
 void BM_MujocoGo1Act5ms(benchmark::State& state) {
-  SimSettings sim;
+  SimSettings sim = scenario_sim;
   sim.physics_dt = 0.005;
   RunRandomTargets(state, sim);
 }
@@ -65,7 +72,37 @@ BENCHMARK(BM_MujocoGo1ActReferenceSolver)
     ->MinTime(2.0);
 BENCHMARK(BM_MujocoGo1Act5ms)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime()->MinTime(2.0);
 
+// Takes --scenario NAME out of the arguments (the rest are Google Benchmark's); false on a bad one.
+bool ParseScenario(int* argc, char** argv) {
+  for (int i = 1; i < *argc; ++i) {
+    if (std::strcmp(argv[i], "--scenario") != 0) continue;
+    if (i + 1 >= *argc) {
+      std::cerr << "--scenario needs a name: flat, ramp, mattress, grass or frozen_joint\n";
+      return false;
+    }
+    try {
+      const std::string name = argv[i + 1];
+      scenario_sim = LoadConfigLayers({DefaultConfigPath(), ScenarioPath(name)}, {}).sim;
+      std::cout << "scenario " << name << ": " << scenario_sim.scene << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << "\n";
+      return false;
+    }
+    for (int k = i; k + 2 < *argc; ++k) argv[k] = argv[k + 2];
+    *argc -= 2;
+    return true;
+  }
+  return true;
+}
+
 }  // namespace
 }  // namespace aprl
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (!aprl::ParseScenario(&argc, argv)) return 2;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
