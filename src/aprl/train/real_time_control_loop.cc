@@ -93,7 +93,9 @@ void RealTimeTrainer::ControlLoop(const std::atomic<bool>& stop) {
     inbox_.Push(std::move(t));
     ++control_step_;
     if (result.terminated) {
-      CheckEpisodeLength("a fall");
+      // a fall says nothing of the link (a learning policy may fall within a second many times in a row);
+      // only a long episode clears the count of short ones
+      if (episode_length_ >= 1.0 / config_.robot.control_dt) short_episodes_ = 0;
       observation = StartEpisode("fell at step " + std::to_string(control_step_.load()), stop);
     } else if (result.truncated) {
       short_episodes_ = 0;

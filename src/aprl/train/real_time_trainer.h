@@ -95,8 +95,9 @@ class RealTimeTrainer {
   // --auto-reset: waits until the robot stands (the emulator put it back); false after real.reset_timeout.
   bool WaitUntilStanding(const std::atomic<bool>& stop);
   bool Halted(const std::atomic<bool>& stop) const { return stop.load() || halt_.load(); }
-  // Counts the episode that just ended if it lasted under a second; throws RobotLinkFailure, with the
-  // link's measured loss, after real.max_short_episodes of them in a row.
+  // Counts the episode that a driver stop or missing odometry just ended if it lasted under a second;
+  // throws RobotLinkFailure, with the link's (or the odometry's) measured loss, after
+  // real.max_short_episodes of them in a row (falls neither count nor break the row unless long).
   void CheckEpisodeLength(const std::string& why);
   // "; the robot stopped answering ..." when no valid state is arriving, else "".
   std::string SilenceNote() const;
