@@ -65,7 +65,9 @@ TEST(PolicySnapshotTest, ControlNeverWaitsForABusyLearner) {
   busy.join();
   EXPECT_GT(taken, 0);
   EXPECT_TRUE(SameWeights(learner, control));  // every copy was whole
-  EXPECT_LT(longest_ms, 20.0);  // a copy of this small actor, never a wait for the publisher's loop
+  // never a wait for the publisher's 200 ms loop; the bound leaves room for the scheduler, which took this
+  // thread away for 20.03 ms once on a loaded 2-core machine
+  EXPECT_LT(longest_ms, 100.0);
 }
 
 }  // namespace
