@@ -69,8 +69,9 @@ void RealTimeTrainer::ControlLoop(const std::atomic<bool>& stop) {
                              std::to_string(control_step_.load()) + "; nothing was sent to the robot");
     }
     const StepResult result = task_.Step(control_limits_.Executed(action));
-    if (OdometryGap()) {
-      observation = StartEpisode("", stop);
+    if (OdometryGap()) {  // a robot that fell meanwhile is still left to the operator (or --auto-reset)
+      observation =
+          StartEpisode(result.terminated ? "fell at step " + std::to_string(control_step_.load()) : "", stop);
       continue;
     }
     episode_return_ += result.reward;
