@@ -45,7 +45,7 @@ void RealTimeTrainer::ControlLoop(const std::atomic<bool>& stop) {
   while (observation && !Halted(stop) && control_step_.load() < config_.train.steps) {
     const bool paused = driver.paused();
     const bool stopped = driver.mode() == DriverMode::kDamping || driver.mode() == DriverMode::kSitting;
-    if (OdometryGap()) {
+    if (OdometryGap()) {  // the reading of the episode's start (Reset) had no fresh odometry
       observation = StartEpisode("", stop);
       continue;
     }
@@ -96,7 +96,7 @@ void RealTimeTrainer::ControlLoop(const std::atomic<bool>& stop) {
     if (result.terminated) {
       // a fall says nothing of the link (a learning policy may fall within a second many times in a row);
       // only a long episode clears the count of short ones
-      if (episode_length_ >= 1.0 / config_.robot.control_dt) short_episodes_ = 0;
+      if (!EpisodeUnderASecond()) short_episodes_ = 0;
       observation = StartEpisode("fell at step " + std::to_string(control_step_.load()), stop);
     } else if (result.truncated) {
       short_episodes_ = 0;
@@ -160,8 +160,7 @@ bool RealTimeTrainer::OdometryGap() {
 }
 
 void RealTimeTrainer::CheckEpisodeLength(const std::string& why) {
-  const double steps_per_second = 1.0 / config_.robot.control_dt;
-  short_episodes_ = episode_length_ < steps_per_second ? short_episodes_ + 1 : 0;
+  short_episodes_ = EpisodeUnderASecond() ? short_episodes_ + 1 : 0;
   if (short_episodes_ < config_.real.max_short_episodes) return;
   robot_.driver().Relax();  // the run ends here: leave the robot damped, not holding its last target
   if (const OdometryReceiver* odometry = robot_.odometry();

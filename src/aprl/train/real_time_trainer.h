@@ -99,6 +99,7 @@ class RealTimeTrainer {
   // throws RobotLinkFailure, with the link's (or the odometry's) measured loss, after
   // real.max_short_episodes of them in a row (falls neither count nor break the row unless long).
   void CheckEpisodeLength(const std::string& why);
+  bool EpisodeUnderASecond() const { return episode_length_ < 1.0 / config_.robot.control_dt; }
   // "; the robot stopped answering ..." when no valid state is arriving, else "".
   std::string SilenceNote() const;
   // Ends the episode in progress in the learner's inbox (its last step was the last one stored).
@@ -140,7 +141,7 @@ class RealTimeTrainer {
   uint64_t policy_version_ = 0;
   double episode_return_ = 0;
   int episode_length_ = 0;
-  int short_episodes_ = 0;  // in a row
+  int short_episodes_ = 0;                 // in a row
   std::atomic<int64_t> odometry_gaps_{0};  // episodes ended for missing odometry
 
   // shared, none of it blocking the control thread
