@@ -34,15 +34,19 @@ std::filesystem::path WriteTrace(const std::string& name, const std::string& tex
 }
 
 TEST(LimitsStatsTest, SplitsTheSurpriseIntoCalmStepsStepsBeforeAFallAndFalls) {
-  const LimitsStatsSettings settings{
-      .from_step = 2, .threshold = 1.0, .before_fall_steps = 2, .limit_edges = {0.0, 0.3, 0.6}};
+  const LimitsStatsSettings settings{.from_step = 2,
+                                     .threshold = 1.0,
+                                     .before_fall_steps = 2,
+                                     .burst_steps = 2,
+                                     .limit_edges = {0.0, 0.3, 0.6}};
   const LimitsStats s = ReadLimitsStats(WriteTrace("limits_stats", kTrace), settings);
   EXPECT_EQ(s.steps, 8);
   EXPECT_EQ(s.falls, 1);
   EXPECT_EQ(s.shrinks, 2);
   EXPECT_EQ(s.shrinks_at_falls, 1);
   EXPECT_EQ(s.shrinks_before_falls, 1);
-  EXPECT_EQ(s.calm.steps, 3);  // steps 3, 7, 8
+  EXPECT_EQ(s.shrinks_in_bursts, 1);  // step 6, two steps after step 4's
+  EXPECT_EQ(s.calm.steps, 3);         // steps 3, 7, 8
   EXPECT_EQ(s.calm.p50, 0.3);
   EXPECT_EQ(s.calm.p99, 0.5);
   EXPECT_EQ(s.calm.above_threshold, 0.0);

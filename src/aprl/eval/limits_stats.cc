@@ -22,7 +22,8 @@ SurpriseSample Summarise(const std::vector<double>& surprise, double threshold) 
   s.p50 = Percentile(surprise, 0.5);
   s.p90 = Percentile(surprise, 0.9);
   s.p99 = Percentile(surprise, 0.99);
-  const auto above = std::count_if(surprise.begin(), surprise.end(), [&](double e) { return e >= threshold; });
+  const auto above =
+      std::count_if(surprise.begin(), surprise.end(), [&](double e) { return e >= threshold; });
   s.above_threshold = static_cast<double>(above) / static_cast<double>(surprise.size());
   return s;
 }
@@ -53,6 +54,7 @@ LimitsStats ReadLimitsStats(const std::filesystem::path& limits_csv, const Limit
   const std::vector<bool> before = JustBeforeAFall(fell, settings.before_fall_steps);
   LimitsStats stats;
   std::vector<double> calm, before_fall, at_fall;
+  double last_shrink = -std::numeric_limits<double>::infinity();
   if (std::any_of(limit.begin(), limit.end(), [](double a) { return std::isfinite(a); })) {
     for (size_t i = 0; i + 1 < settings.limit_edges.size(); ++i)
       stats.limit_bins.push_back({.lower = settings.limit_edges[i], .upper = settings.limit_edges[i + 1]});
@@ -65,6 +67,8 @@ LimitsStats ReadLimitsStats(const std::filesystem::path& limits_csv, const Limit
       ++stats.shrinks;
       stats.shrinks_at_falls += is_fall;
       stats.shrinks_before_falls += before[k];
+      stats.shrinks_in_bursts += step[k] - last_shrink <= static_cast<double>(settings.burst_steps);
+      last_shrink = step[k];
     }
     for (LimitBin& bin : stats.limit_bins) {
       if (limit[k] >= bin.lower && limit[k] < bin.upper) {

@@ -110,8 +110,7 @@ void MethodTable(const ReportData& data, const ReportSettings& settings, ReportD
                     PlusMinus(m.wall_minutes, 1)});
   }
   doc.Table({"method", "seeds", "steps", "final velocity (m/s)", "eval velocity (m/s)", "along +x (%)",
-             "put-backs", "falls",
-             "steps to " + target + " m/s", "wall time (min)"},
+             "put-backs", "falls", "steps to " + target + " m/s", "wall time (min)"},
             rows);
 }
 
@@ -143,17 +142,18 @@ void SurpriseTable(const ReportData& data, ReportDocument& doc) {
       "percentile / share at or above Δ_M on calm steps, on the " +
       std::to_string(data.limits.front().settings.before_fall_steps) +
       " steps before a fall, and on the falls' own transitions; the shrinks that came on a fall's "
-      "transition or just before one.");
+      "transition or just before one, and those that came within " +
+      std::to_string(data.limits.front().settings.burst_steps) + " steps of the previous shrink (a burst).");
   std::vector<std::vector<std::string>> rows;
   for (const RunLimits& r : data.limits) {
     const LimitsStats& s = r.stats;
     rows.push_back({r.run.method, std::to_string(r.run.seed), Fixed(r.settings.threshold, 2),
                     std::to_string(s.shrinks), std::to_string(s.shrinks_at_falls),
-                    std::to_string(s.shrinks_before_falls), std::to_string(s.falls), Sample(s.calm),
-                    Sample(s.before_fall), Sample(s.at_fall)});
+                    std::to_string(s.shrinks_before_falls), std::to_string(s.shrinks_in_bursts),
+                    std::to_string(s.falls), Sample(s.calm), Sample(s.before_fall), Sample(s.at_fall)});
   }
-  doc.Table({"method", "seed", "Δ_M", "shrinks", "shrinks at a fall", "shrinks just before", "falls",
-             "surprise: calm", "before a fall", "at a fall"},
+  doc.Table({"method", "seed", "Δ_M", "shrinks", "shrinks at a fall", "shrinks just before", "in a burst",
+             "falls", "surprise: calm", "before a fall", "at a fall"},
             rows);
 }
 
@@ -166,14 +166,14 @@ void FallRateTable(const ReportData& data, ReportDocument& doc) {
     edges = &r.stats.limit_bins;
     std::vector<std::string> row = {r.run.method, std::to_string(r.run.seed)};
     for (const LimitBin& b : r.stats.limit_bins)
-      row.push_back(b.steps == 0 ? "-" : Fixed(b.FallsPerThousand(), 1) + " (" + std::to_string(b.steps) + ")");
+      row.push_back(b.steps == 0 ? "-"
+                                 : Fixed(b.FallsPerThousand(), 1) + " (" + std::to_string(b.steps) + ")");
     bins.push_back(row);
   }
   if (edges == nullptr) return;
   doc.Paragraph("Falls per 1 000 steps at each level of A (steps taken there in brackets).");
   std::vector<std::string> header = {"method", "seed"};
-  for (const LimitBin& b : *edges)
-    header.push_back("A " + Fixed(b.lower, 1) + "–" + Fixed(b.upper, 1));
+  for (const LimitBin& b : *edges) header.push_back("A " + Fixed(b.lower, 1) + "–" + Fixed(b.upper, 1));
   doc.Table(header, bins);
 }
 
