@@ -6,6 +6,8 @@
 #include <fstream>
 
 #include "aprl/core/error.h"
+#include "aprl/train/run_folder.h"
+#include "testing/fresh_dir.h"
 
 namespace aprl {
 namespace {
@@ -67,7 +69,8 @@ TEST(ConfigTest, LearnerKeysOfTheOldLayoutMoveToDroqOnlyInAFileOfThatLayout) {
   EXPECT_EQ(c.agent.algorithm, "droq");
   // In a file of the new layout the old keys are refused, naming both learners' keys.
   const auto mixed = WriteFile("mixed.toml", "[agent]\nalgorithm = 'crossq'\nutd = 3\n");
-  EXPECT_THAT(ErrorOf(mixed), HasSubstr("unknown config key 'agent.utd'; did you mean 'droq.utd' or 'crossq.utd'?"));
+  EXPECT_THAT(ErrorOf(mixed),
+              HasSubstr("unknown config key 'agent.utd'; did you mean 'droq.utd' or 'crossq.utd'?"));
   EXPECT_THAT(ErrorOf({}, {"agent.batch_size=64"}), HasSubstr("'droq.batch_size' or 'crossq.batch_size'"));
 }
 
@@ -82,7 +85,8 @@ TEST(ConfigTest, EachLearnerHasItsOwnDefaultsAndAKeyOfTheOtherLearnerIsRefused) 
   EXPECT_THAT(other, HasSubstr("--set crossq.utd=2: crossq.utd is a key of the crossq learner, but "
                                "agent.algorithm is 'droq'"));
   EXPECT_THAT(other, HasSubstr("--set agent.algorithm=crossq"));
-  EXPECT_THAT(ErrorOf({}, {"agent.algorithm=crossq", "droq.tau=0.1"}), HasSubstr("a key of the droq learner"));
+  EXPECT_THAT(ErrorOf({}, {"agent.algorithm=crossq", "droq.tau=0.1"}),
+              HasSubstr("a key of the droq learner"));
   const std::string unknown = ErrorOf({}, {"agent.algorithm=sac"});
   EXPECT_THAT(unknown, HasSubstr("agent.algorithm"));
   EXPECT_THAT(unknown, HasSubstr("droq"));
@@ -127,6 +131,25 @@ TEST(ConfigTest, ResolvedTomlLoadsBackIdentically) {
   const auto path = WriteFile("resolved.toml", ConfigToToml(original));
   EXPECT_EQ(ConfigToToml(LoadConfig(path, {})), ConfigToToml(original));
   EXPECT_EQ(LoadConfig(path, {}).agent.droq.tau, 0.1234567890123);
+}
+
+TEST(ConfigTest, ARunFolderWrittenBeforeAKeyKeepsTheOldMeaningAPresetGetsTheDefault) {
+  // task.hold_heading came after these runs; they ran on the released task (false), whatever today's default.
+  const std::string old_run = std::string(kResolvedConfigHeader) + ": ...\n\n[task]\naction_range = 1.0\n";
+  EXPECT_FALSE(LoadConfig(WriteFile("old_run.toml", old_run), {}).task.hold_heading);
+  EXPECT_FALSE(LoadConfig(WriteFile("old_run_no_task.toml", std::string(kResolvedConfigHeader) + "\n"), {})
+                   .task.hold_heading);
+  // A file that says it keeps its value; a preset without the header gets the default.
+  EXPECT_TRUE(LoadConfig(WriteFile("run_on.toml", old_run + "hold_heading = true\n"), {}).task.hold_heading);
+  EXPECT_EQ(LoadConfig(WriteFile("preset.toml", "[task]\naction_range = 1.0\n"), {}).task.hold_heading,
+            Config{}.task.hold_heading);
+  // A run folder written today loads back to its own value.
+  Config today;
+  today.task.hold_heading = !Config{}.task.hold_heading;
+  const auto dir = FreshDir("run_config_today");
+  std::filesystem::create_directories(dir);
+  WriteRunConfig(dir, today);
+  EXPECT_EQ(LoadConfig(dir / kRunConfigFile, {}).task.hold_heading, today.task.hold_heading);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 
 #include "aprl/core/error.h"
@@ -309,6 +310,26 @@ void UpgradeLearnerKeys(toml::table& document) {
   if (!droq.empty()) document.insert("droq", std::move(droq));
 }
 
+// Keys whose default changed after run folders were written without them: such a run ran with the value
+// given here. A preset or a user's file that lacks one gets today's default.
+const std::vector<std::pair<std::string, std::string>> kOldMeanings = {{"task.hold_heading", "false"}};
+
+bool IsRunConfig(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  return first.starts_with(kResolvedConfigHeader);
+}
+
+void KeepOldMeanings(toml::table& document) {
+  for (const auto& [key, value] : kOldMeanings) {
+    const size_t dot = key.find('.');
+    toml::table* section = document.emplace(key.substr(0, dot), toml::table{}).first->second.as_table();
+    if (!section->contains(key.substr(dot + 1)))
+      section->insert(key.substr(dot + 1), *toml::parse("v = " + value).get("v"));
+  }
+}
+
 // A --set of one learner's key while the other learner is chosen would change nothing: refused.
 void CheckLearnerOverride(const std::string& item, const std::string& key, const std::string& algorithm) {
   const std::string section = key.substr(0, key.find('.'));
@@ -353,6 +374,7 @@ void ApplyConfigFile(const std::filesystem::path& path, Config& config) {
                      ": " + std::string(e.description()));
   }
   UpgradeLearnerKeys(document);
+  if (IsRunConfig(path)) KeepOldMeanings(document);
   BuildSchema(config).Apply(document, path.string());
 }
 

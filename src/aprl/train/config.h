@@ -20,6 +20,9 @@
 
 namespace aprl {
 
+// The first line of a run folder's config.toml (WriteRunConfig): such a file lists every key its aprl knew.
+inline constexpr char kResolvedConfigHeader[] = "# Resolved config of this run";
+
 struct RunSettings {
   int seed = 0;  // every generator of the run is derived from it
 };
@@ -47,8 +50,9 @@ Config LoadConfig(const std::filesystem::path& path, const std::vector<std::stri
 // The same with several files applied in order (a preset, then a scenario), then the overrides.
 Config LoadConfigLayers(const std::vector<std::filesystem::path>& files,
                         const std::vector<std::string>& overrides);
-// Applies the keys of the TOML file at `path` to `config` (keys it lacks keep their values); InputError
-// naming the file on a missing file, bad syntax, unknown key or bad value. Does not validate relations.
+// Applies the keys of the TOML file at `path` to `config` (keys it lacks keep their values; in a run folder's
+// config.toml, a key added later whose default changed keeps its old meaning); InputError naming the file on
+// a missing file, bad syntax, unknown key or bad value. Does not validate relations.
 void ApplyConfigFile(const std::filesystem::path& path, Config& config);
 
 // Checks relations between keys (e.g. the control period is a multiple of the physics step).

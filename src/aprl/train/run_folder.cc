@@ -17,7 +17,7 @@ constexpr char kFinalFormat[] = "aprl-final-1";
 constexpr char kFinalTemporary[] = ".tmp_final";
 constexpr char kFinalAside[] = ".tmp_old_final";
 
-constexpr const char* kRunFiles[] = {kRunConfigFile, kMetricsFile, kLimitsFile,  kShrinksFile, kSummaryFile,
+constexpr const char* kRunFiles[] = {kRunConfigFile, kMetricsFile, kLimitsFile, kShrinksFile, kSummaryFile,
                                      "checkpoints",  kFinalFolder, kEvalFolder, kVideoFolder};
 
 bool HoldsRun(const std::filesystem::path& dir) {
@@ -52,7 +52,7 @@ void CreateRunFolder(const std::filesystem::path& dir, const Config& config, boo
 }
 
 void WriteRunConfig(const std::filesystem::path& dir, const Config& config) {
-  const std::string text = "# Resolved config of this run: `aprl train --config " +
+  const std::string text = std::string(kResolvedConfigHeader) + ": `aprl train --config " +
                            (dir / kRunConfigFile).string() + "` repeats it.\n\n" + ConfigToToml(config);
   WriteFileAtomically(dir / kRunConfigFile, text);
 }
