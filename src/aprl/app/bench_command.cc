@@ -1,14 +1,15 @@
 // `aprl bench`: each learner's update throughput (1 and 2 threads) side by side with its plain PyTorch twin.
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "aprl/app/commands.h"
 #include "aprl/app/config_options.h"
 #include "aprl/core/error.h"
+#include "aprl/core/fma_peak.h"
 #include "aprl/train/update_benchmark.h"
 
 namespace aprl {
@@ -28,7 +29,16 @@ nlohmann::json ToJson(const TimingSummary& t) {
           {"min_ms", t.min_ms},       {"max_ms", t.max_ms}, {"samples", t.samples}};
 }
 
-nlohmann::json LearnerJson(const LearnerBenchmark& r) {
+// The FP32 FMA peak per thread count, measured in the same run as the learners.
+using Peaks = std::map<int, FmaPeak>;
+
+Peaks MeasurePeaks(const std::vector<int>& threads) {
+  Peaks peaks;
+  for (int t : threads) peaks[t] = MeasureFmaPeak(t);
+  return peaks;
+}
+
+nlohmann::json LearnerJson(const LearnerBenchmark& r, const Peaks& peaks) {
   nlohmann::json j;
   const ThreadTiming* best = nullptr;
   for (const auto& t : r.ours) {
@@ -43,6 +53,7 @@ nlohmann::json LearnerJson(const LearnerBenchmark& r) {
   j["env_step_gflop"] = r.env_step_gflop;
   j["critic_update_gflop"] = r.critic_update_gflop;
   j["gflops_achieved"] = r.env_step_gflop / (best->env_step.median_ms * 1e-3);
+  j["fp32_peak_fraction"] = j["gflops_achieved"].get<double>() / peaks.at(r.best_threads).gflops;
   if (r.torch_env_step) {
     j["torch_env_step_ms_median"] = r.torch_env_step->median_ms;
     j["torch_critic_update_ms_median"] = r.torch_critic_update->median_ms;
@@ -57,10 +68,21 @@ nlohmann::json LearnerJson(const LearnerBenchmark& r) {
   return j;
 }
 
-nlohmann::json ResultJson(const UpdateBenchmarkResult& result) {
+nlohmann::json ResultJson(const UpdateBenchmarkResult& result, const Peaks& peaks) {
   nlohmann::json learners = nlohmann::json::array();
-  for (const LearnerBenchmark& r : result.learners) learners.push_back(LearnerJson(r));
-  return {{"learners", learners}};
+  for (const LearnerBenchmark& r : result.learners) learners.push_back(LearnerJson(r, peaks));
+  nlohmann::json peak;
+  for (const auto& [threads, p] : peaks) peak[std::to_string(threads)] = p.gflops;
+  return {{"learners", learners},
+          {"fp32_peak_gflops", peak},
+          {"fp32_vector_floats", peaks.begin()->second.vector_floats}};
+}
+
+void PrintPeaks(const Peaks& peaks) {
+  std::printf("FP32 FMA peak of this machine now (%d floats per FMA):", peaks.begin()->second.vector_floats);
+  for (const auto& [threads, p] : peaks)
+    std::printf(" %.1f GFLOP/s at %d thread%s", p.gflops, threads, threads == 1 ? "" : "s");
+  std::printf("\n\n");
 }
 
 void PrintRow(const std::string& label, const TimingSummary& step, const TimingSummary& critic) {
@@ -68,7 +90,7 @@ void PrintRow(const std::string& label, const TimingSummary& step, const TimingS
               critic.median_ms);
 }
 
-void PrintLearner(const LearnerBenchmark& r) {
+void PrintLearner(const LearnerBenchmark& r, const Peaks& peaks) {
   std::printf("%s: one environment step of updates = %.3f GFLOP of matrix products\n", r.algorithm.c_str(),
               r.env_step_gflop);
   std::printf("%-24s %12s %14s %18s\n", "", "env step (ms)", "p10-p90", "critic update (ms)");
@@ -77,13 +99,14 @@ void PrintLearner(const LearnerBenchmark& r) {
              t.critic_update);
   }
   if (r.torch_env_step) {
-    PrintRow("PyTorch " + r.torch_version + ", " + std::to_string(r.torch_threads) + " thr", *r.torch_env_step,
-             *r.torch_critic_update);
+    PrintRow("PyTorch " + r.torch_version + ", " + std::to_string(r.torch_threads) + " thr",
+             *r.torch_env_step, *r.torch_critic_update);
   } else if (!r.torch_error.empty()) {
     std::printf("PyTorch twin: %s\n", r.torch_error.c_str());
   }
-  const nlohmann::json j = LearnerJson(r);
-  std::printf("best: %d threads, %.1f GFLOP/s", r.best_threads, j["gflops_achieved"].get<double>());
+  const nlohmann::json j = LearnerJson(r, peaks);
+  std::printf("best: %d threads, %.1f GFLOP/s (%.0f %% of the FP32 peak)", r.best_threads,
+              j["gflops_achieved"].get<double>(), 100 * j["fp32_peak_fraction"].get<double>());
   if (r.torch_env_step) std::printf(", %.1fx faster than PyTorch", j["speedup_vs_torch"].get<double>());
   std::printf("\n");
 }
@@ -110,15 +133,17 @@ void AddBenchCommand(CLI::App& app) {
     settings.torch = !options->no_torch;
     settings.torch_folder = ResolveDataPath("bench/compare");
     if (!options->algorithms.empty()) settings.algorithms = options->algorithms;
-    const UpdateBenchmarkResult result =
-        RunUpdateBenchmark(config.agent, settings, [](const std::string& line) { std::cerr << line << "\n"; });
+    const Peaks peaks = MeasurePeaks(settings.threads);
+    const UpdateBenchmarkResult result = RunUpdateBenchmark(
+        config.agent, settings, [](const std::string& line) { std::cerr << line << "\n"; });
     if (options->json) {
-      std::cout << ResultJson(result).dump(2) << "\n";
+      std::cout << ResultJson(result, peaks).dump(2) << "\n";
       return;
     }
+    PrintPeaks(peaks);
     for (size_t i = 0; i < result.learners.size(); ++i) {
       if (i > 0) std::printf("\n");
-      PrintLearner(result.learners[i]);
+      PrintLearner(result.learners[i], peaks);
     }
   });
 }
