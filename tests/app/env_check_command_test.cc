@@ -15,7 +15,7 @@ TEST(EnvCheckCommandTest, JsonReportsAStandingRobot) {
   const CommandRun run = RunAprl("env-check --json --seconds 2 --timing-steps 200");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
-  EXPECT_EQ(j.at("obs_dim"), 59);
+  EXPECT_EQ(j.at("obs_dim"), 61);  // 59 of the released task + heading error and yaw rate (task.hold_heading)
   EXPECT_EQ(j.at("action_dim"), 12);
   EXPECT_NEAR(j.at("total_mass_kg").get<double>(), 11.985904, 1e-3);
   const double height = j.at("trunk_height_m");

@@ -1,9 +1,10 @@
 #include "aprl/eval/env_check.h"
 
-#include "aprl/task/walk_reward.h"
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "aprl/task/observation.h"
+#include "aprl/task/walk_reward.h"
 
 namespace aprl {
 namespace {
@@ -36,7 +37,7 @@ TEST(EnvCheckTest, RunOnTheFlatSceneStands) {
   settings.timing_steps = 20;
   const EnvCheckReport r = RunEnvCheck(sim, RobotSettings{}, TaskSettings{}, RewardSettings{}, 0, settings);
   EXPECT_TRUE(r.stands) << StandingProblem(r, settings);
-  EXPECT_EQ(r.obs_dim, 59);
+  EXPECT_EQ(r.obs_dim, ObservationDim(TaskSettings{}.hold_heading));
   EXPECT_EQ(r.reward_terms.size(), static_cast<size_t>(kNumRewardTerms));
   EXPECT_DOUBLE_EQ(r.hold_seconds, 1.5);
   const nlohmann::json j = ToJson(r);

@@ -10,9 +10,11 @@
 namespace aprl {
 namespace {
 
-// Small numbers so every value can be checked by hand: A grows 0.2 → 0.6 over 4 steps.
+// Small numbers so every value can be checked by hand: A grows 0.2 → 0.6 over 4 steps. Algorithm 1 as
+// written (no cooldown), so that each test sees every shrink its surprises ask for.
 LimitsSettings Small() {
   LimitsSettings s;
+  s.shrink_cooldown = 0;
   s.start = 0.2;
   s.end = 0.6;
   s.growth_steps = 4;
@@ -293,6 +295,15 @@ TEST(SoftLimitTest, DefaultsFollowReleasedSchedule) {
   SoftLimitEvent e;
   for (int i = 0; i < 15000; ++i) e = limit.Observe(0.0, false, 20);
   EXPECT_NEAR(e.soft_limit, 0.475, 1e-12);
+}
+
+TEST(SoftLimitTest, ByDefaultASurpriseShrinksOnlyAfterFiveHundredStepsOfGrowth) {
+  SoftLimit limit{LimitsSettings{}};
+  EXPECT_FALSE(limit.Observe(5.0, false, 20).shrunk);  // step 1 of growth: within the cooldown
+  for (int i = 2; i <= 500; ++i) EXPECT_FALSE(limit.Observe(5.0, false, 20).shrunk) << i;
+  EXPECT_TRUE(limit.Observe(5.0, false, 20).shrunk);   // step 501
+  EXPECT_FALSE(limit.Observe(5.0, false, 20).shrunk);  // the echo right after it
+  EXPECT_EQ(limit.shrinks(), 1);
 }
 
 }  // namespace

@@ -59,7 +59,7 @@ TEST(Go1WalkTaskTest, ResetObservationIsNominalPoseAtRest) {
   settings.velocity_noise_std = 0;
   Go1WalkTask task(robot, settings, RewardSettings{}, 0.05, 1);
   const Eigen::VectorXf obs = task.Reset();
-  ASSERT_EQ(obs.size(), kObservationDim);
+  ASSERT_EQ(obs.size(), ObservationDim(settings.hold_heading));
   EXPECT_EQ(robot.resets, 1);
   EXPECT_LT((Segment(obs, kObsJointPosition) - NominalPose()).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_LT((Segment(obs, kObsPreviousTarget) - NominalPose()).cwiseAbs().maxCoeff(), 1e-6);

@@ -183,6 +183,27 @@ TEST(WalkRewardTest, AHeldHeadingPaysTheSpeedAlongItAndScoresItsError) {
             reward.Compute(s, EulerXYZ(s.orientation), ahead, kZeroAction, 0.0).at("velocity"));
 }
 
+TEST(WalkRewardTest, TheLateralWeightTakesTheSpeedAcrossTheHeadingOffTheForwardSpeed) {
+  RewardSettings settings;
+  settings.lateral_weight = 0.5;
+  WalkReward reward(settings, kDt);
+  const RobotState s = Standing();
+  reward.Reset(s, EulerXYZ(s.orientation));
+  const double e = 0.1;
+  const Eigen::Vector3d v(0.8, -0.3, 0);
+  const double along = 0.8 * std::cos(e) + 0.3 * std::sin(e);
+  const double across = 0.8 * std::sin(e) - 0.3 * std::cos(e);
+  const RewardTerms crab = reward.Compute(s, EulerXYZ(s.orientation), v, kZeroAction, e);
+  const RewardTerms slower =
+      ComputeOnce(s, Eigen::Vector3d(along - 0.5 * std::abs(across), 0, 0), Standing());
+  EXPECT_NEAR(crab.at("velocity"), slower.at("velocity"), 1e-12);
+  // Straight along the heading costs nothing.
+  const RewardTerms straight =
+      reward.Compute(s, EulerXYZ(s.orientation), Eigen::Vector3d(0.8, 0, 0), kZeroAction, std::nullopt);
+  EXPECT_NEAR(straight.at("velocity"), ComputeOnce(s, Eigen::Vector3d(0.8, 0, 0), Standing()).at("velocity"),
+              1e-12);
+}
+
 TEST(WalkRewardTest, YawChangeWindowAverages) {
   RewardSettings settings;
   settings.yaw_change_window = 2;

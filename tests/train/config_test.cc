@@ -134,9 +134,11 @@ TEST(ConfigTest, ResolvedTomlLoadsBackIdentically) {
 }
 
 TEST(ConfigTest, ARunFolderWrittenBeforeAKeyKeepsTheOldMeaningAPresetGetsTheDefault) {
-  // task.hold_heading came after these runs; they ran on the released task (false), whatever today's default.
+  // task.hold_heading came after these runs; they ran on the released task (false), whatever today's default;
+  // limits.shrink_cooldown too (Algorithm 1 as written, 0).
   const std::string old_run = std::string(kResolvedConfigHeader) + ": ...\n\n[task]\naction_range = 1.0\n";
   EXPECT_FALSE(LoadConfig(WriteFile("old_run.toml", old_run), {}).task.hold_heading);
+  EXPECT_EQ(LoadConfig(WriteFile("old_run.toml", old_run), {}).limits.shrink_cooldown, 0);  // nor this one
   EXPECT_FALSE(LoadConfig(WriteFile("old_run_no_task.toml", std::string(kResolvedConfigHeader) + "\n"), {})
                    .task.hold_heading);
   // A file that says it keeps its value; a preset without the header gets the default.

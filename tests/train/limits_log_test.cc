@@ -40,7 +40,8 @@ TEST(LimitsLogTest, ShrinksCountTheStepsSinceThePreviousOneAcrossAResume) {
   std::filesystem::create_directories(dir);
   {
     LimitsLog log(dir);
-    log.Record({.step = 1, .surprise = 0.2, .signal = 0, .soft_limit = 0.35, .limit_after = 0.36}, Shrunk(false));
+    log.Record({.step = 1, .surprise = 0.2, .signal = 0, .soft_limit = 0.35, .limit_after = 0.36},
+               Shrunk(false));
     log.Record({.step = 2,
                 .surprise = 2.0,
                 .signal = 2.0,
@@ -49,7 +50,8 @@ TEST(LimitsLogTest, ShrinksCountTheStepsSinceThePreviousOneAcrossAResume) {
                 .limit_after = 0.324,
                 .threshold = 1.5},
                Shrunk(true));
-    log.Record({.step = 3, .surprise = 0.1, .signal = 0.1, .soft_limit = 0.33, .limit_after = 0.33}, Shrunk(false));
+    log.Record({.step = 3, .surprise = 0.1, .signal = 0.1, .soft_limit = 0.33, .limit_after = 0.33},
+               Shrunk(false));
     log.Record({.step = 7, .surprise = 1.9, .signal = 1.9, .soft_limit = 0.34, .limit_after = 0.306},
                Shrunk(true));
   }
@@ -73,10 +75,12 @@ TEST(LimitsLogTest, ATrainingRunLogsEveryStepAndEveryShrinkWithTheRuleItApplied)
   Config config = SmallRun(300);
   config.limits.surprise_start = 0;
   config.limits.shrink_threshold = 0.5;
+  config.limits.shrink_cooldown = 0;  // Algorithm 1 as written: every surprising step shrinks
   const auto dir = FreshDir("limits_run");
   CreateRunFolder(dir, config, false);
   std::atomic<bool> stop{false};
-  Trainer trainer(config, dir, [](const std::string&) {}, false);
+  Trainer trainer(
+      config, dir, [](const std::string&) {}, false);
   ASSERT_TRUE(trainer.Run(stop));
 
   const auto steps = Rows(dir / kLimitsFile);
@@ -114,7 +118,8 @@ TEST(LimitsLogTest, MethodsWithoutTheSoftLimitLogTheSurpriseButNoLimit) {
   const auto dir = FreshDir("limits_none");
   CreateRunFolder(dir, config, false);
   std::atomic<bool> stop{false};
-  Trainer trainer(config, dir, [](const std::string&) {}, false);
+  Trainer trainer(
+      config, dir, [](const std::string&) {}, false);
   ASSERT_TRUE(trainer.Run(stop));
   const auto steps = Rows(dir / kLimitsFile);
   ASSERT_EQ(steps.size(), 150u);

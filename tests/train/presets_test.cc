@@ -37,6 +37,17 @@ TEST(PresetsTest, MethodPresetsSetTheirLimits) {
   EXPECT_GT(Preset("safety_critic").safety.weight, 0.0);
 }
 
+TEST(PresetsTest, APRLWaitsAfterAShrinkAndAprlPaperIsAlgorithmOneAsWritten) {
+  EXPECT_GT(Preset("aprl").limits.shrink_cooldown, 0);
+  EXPECT_TRUE(Preset("aprl").task.hold_heading);
+  const Config paper = Preset("aprl_paper");
+  EXPECT_EQ(paper.limits.shrink_cooldown, 0);
+  // The one thing it changes: with the cooldown set back, it is the aprl preset.
+  Config same = paper;
+  same.limits.shrink_cooldown = Preset("aprl").limits.shrink_cooldown;
+  EXPECT_EQ(ConfigToToml(same), ConfigToToml(Preset("aprl")));
+}
+
 TEST(PresetsTest, ReferenceIsTheReleasedCode) {
   const Config c = Preset("reference");
   EXPECT_EQ(c.limits.penalty, "gated_l1");
@@ -52,6 +63,8 @@ TEST(PresetsTest, ReferenceIsTheReleasedCode) {
   EXPECT_DOUBLE_EQ(c.task.min_pitch_deg, -25.0);
   EXPECT_DOUBLE_EQ(c.task.max_pitch_deg, 20.0);
   EXPECT_DOUBLE_EQ(c.sim.physics_dt, 0.005);
+  EXPECT_FALSE(c.task.hold_heading);  // its target heading is the current one
+  EXPECT_EQ(c.limits.shrink_cooldown, 0);
 }
 
 }  // namespace

@@ -130,9 +130,11 @@ TEST(TrainerTest, EveryMethodPresetTrainsWithEitherLearner) {
 
 TEST(TrainerTest, StoppedAndResumedRunEqualsUninterruptedRun) {
   Config config = SmallRun(300);
-  // Surprise counts from the first training step and shrinks often, so the limits' trace has shrinks.
+  // Surprise counts from the first training step and shrinks often, so the limits' trace has shrinks; a
+  // short cooldown, so that the resumed run must also carry the steps since the last shrink.
   config.limits.surprise_start = 0;
   config.limits.shrink_threshold = 0.5;
+  config.limits.shrink_cooldown = 20;
   std::atomic<bool> stop{false};
   const auto whole = FreshDir("whole");
   CreateRunFolder(whole, config, false);
@@ -159,7 +161,8 @@ TEST(TrainerTest, StoppedAndResumedRunEqualsUninterruptedRun) {
   EXPECT_EQ(ReadFile(whole / kLimitsFile), ReadFile(parts / kLimitsFile));
   const std::string shrinks = ReadFile(whole / kShrinksFile);
   EXPECT_EQ(shrinks, ReadFile(parts / kShrinksFile));
-  EXPECT_GT(std::count(shrinks.begin(), shrinks.end(), '\n'), 2);  // the header and shrinks on both sides of 130
+  EXPECT_GT(std::count(shrinks.begin(), shrinks.end(), '\n'),
+            2);  // the header and shrinks on both sides of 130
 }
 
 TEST(TrainerTest, CorruptNewestCheckpointFallsBackToThePreviousOne) {
@@ -237,7 +240,7 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(StateDamage{"OtherFormat", [](nlohmann::json& s) { s["format"] = 7; },
                                 "state format 7, this version of aprl reads format 1"},
                     StateDamage{"ObservationSize", [](nlohmann::json& s) { s["observation"].push_back(0.5); },
-                                "the observation has 60 values, this task has 59"},
+                                "the observation has 62 values, this task has 61"},
                     StateDamage{"StepOfAnotherCheckpoint", [](nlohmann::json& s) { s["step"] = 100; },
                                 "says step 100 but its checkpoint is step_0000000200"}),
     [](const testing::TestParamInfo<StateDamage>& info) { return info.param.name; });

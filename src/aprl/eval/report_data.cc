@@ -19,9 +19,9 @@ namespace aprl {
 namespace {
 
 // The paper's order: APRL, its comparisons, then its ablations; other methods follow by name.
-const std::vector<std::string> kPaperOrder = {"aprl",          "restricted",      "no_reg",
-                                              "safety_critic", "hard_constraint", "non_adaptive",
-                                              "reward_reg",    "reference"};
+const std::vector<std::string> kPaperOrder = {"aprl",         "aprl_paper",    "restricted",
+                                              "no_reg",       "safety_critic", "hard_constraint",
+                                              "non_adaptive", "reward_reg",    "reference"};
 // Keys that differ between runs without making a different method.
 const std::set<std::string> kRunKeys = {"run.seed", "agent.threads"};
 constexpr char kBeforeSuffix[] = "_before";

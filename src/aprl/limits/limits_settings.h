@@ -35,8 +35,9 @@ struct LimitsSettings {
   // Steps of growth (Algorithm 1's i) after a shrink or a reset before a surprise may shrink A again, for the
   // "newest" signal. 0 = Algorithm 1 as written, where every surprising step shrinks: a burst of surprising
   // steps (measured here: 53 shrinks in 1 000 steps with 2 falls) compounds 0.9 per step and drives A to ~0.
-  // With a cooldown a burst shrinks once. Issue 16's candidate rule.
-  int shrink_cooldown = 0;
+  // With a cooldown a burst shrinks once: 65–90 % of Algorithm 1's shrinks came within 200 steps of the
+  // previous one, the echo of that shrink rather than new dynamics (docs/results/README.md).
+  int shrink_cooldown = 500;
   // Whether a fall's own transition may shrink A ("newest" signal). A fall is always surprising, so with false
   // only the surprises the robot survives shrink the limit. Issue 16's candidate; true = Algorithm 1.
   bool shrink_at_falls = true;

@@ -14,8 +14,9 @@ struct TaskSettings {
   int max_episode_steps = 0;         // truncate episodes after this many control steps; 0 = no limit
   // Hold the heading the episode started with: the observation gains the heading error and the yaw rate,
   // the velocity term pays the speed along the start heading and the heading term scores the heading
-  // error. Off: the released code's forward-only task, whose target heading is always the current one.
-  bool hold_heading = false;
+  // error. Off: the released code's forward-only task, whose target heading is always the current one, so
+  // that its policies walk in arcs (2–5 put-backs per 20 s of evaluation, docs/results/README.md).
+  bool hold_heading = true;
 };
 
 // Weights of the reward terms of spec §4; each term is reported by name in the step result.
@@ -30,6 +31,9 @@ struct RewardSettings {
   int yaw_change_window = 1;            // N, control steps averaged by the yaw-change term
   // With task.hold_heading: the heading error at which the heading term has dropped to 0.2 of 1.1.
   double heading_margin_deg = 10.0;
+  // Share of the speed across the (held) heading subtracted from the speed that the velocity term pays:
+  // without it, a sideways crab of a few cm/s costs almost nothing and walks the robot off its path.
+  double lateral_weight = 0.0;
   // −w·‖a‖² of the policy action: the reward_reg baseline's control cost; 0 leaves the paper's reward.
   double action_cost_weight = 0.0;
 };

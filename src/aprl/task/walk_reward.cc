@@ -56,12 +56,13 @@ RewardTerms WalkReward::Compute(const RobotState& state, const EulerAngles& angl
   RewardTerms terms;
   auto& v = terms.values;
 
-  // Speed along the heading (the start one, when held) projected on the ground, paid only in proportion to
-  // how upright the trunk is.
+  // Speed along the heading (the start one, when held), less reward.lateral_weight × the speed across it,
+  // projected on the ground, paid only in proportion to how upright the trunk is.
   const double margin = std::max(settings_.target_velocity, kMinVelocityMargin);
   const double e = heading_error.value_or(0.0);
   const double along = observed_velocity.x() * std::cos(e) - observed_velocity.y() * std::sin(e);
-  const double forward = along * std::cos(angles.pitch);
+  const double across = observed_velocity.x() * std::sin(e) + observed_velocity.y() * std::cos(e);
+  const double forward = (along - settings_.lateral_weight * std::abs(across)) * std::cos(angles.pitch);
   const double upright = (1.0 + UprightCosine(state.orientation)) / 2.0;
   v[0] = settings_.velocity_weight *
          NearQuadraticBound(forward, settings_.target_velocity, margin, kVelocityBoundPower) * upright *

@@ -78,6 +78,8 @@ void AddRewardKeys(ConfigSchema& s, RewardSettings& c) {
            "control steps averaged by the heading-keeping term");
   s.AddDouble("reward.heading_margin_deg", &c.heading_margin_deg, 0.1, 180.0,
               "with task.hold_heading: heading error at which the heading term is 0.2, degrees");
+  s.AddDouble("reward.lateral_weight", &c.lateral_weight, 0.0, 10.0,
+              "share of the speed across the heading taken off the paid forward speed; 0 = off");
   s.AddDouble("reward.action_cost_weight", &c.action_cost_weight, 0.0, 1000.0,
               "quadratic action cost −w·‖a‖² (reward_reg preset); 0 = off");
 }
@@ -312,7 +314,8 @@ void UpgradeLearnerKeys(toml::table& document) {
 
 // Keys whose default changed after run folders were written without them: such a run ran with the value
 // given here. A preset or a user's file that lacks one gets today's default.
-const std::vector<std::pair<std::string, std::string>> kOldMeanings = {{"task.hold_heading", "false"}};
+const std::vector<std::pair<std::string, std::string>> kOldMeanings = {{"task.hold_heading", "false"},
+                                                                       {"limits.shrink_cooldown", "0"}};
 
 bool IsRunConfig(const std::filesystem::path& path) {
   std::ifstream in(path);
