@@ -1,12 +1,12 @@
 #include "aprl/train/checkpoint_store.h"
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "aprl/core/checksum.h"
 #include "aprl/core/error.h"
