@@ -3,6 +3,7 @@
 // never destroys what a folder holds.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -34,8 +35,11 @@ void WriteText(const fs::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
+// Per process: CTest runs each test in its own process, two at a time, and CrashTest's suite set-up (the
+// uninterrupted run) would otherwise be removed by the other test's while it is being read.
 fs::path Folder(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "train_command_test" / name;
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("train_command_test_" + std::to_string(::getpid())) / name;
   fs::remove_all(dir);
   fs::create_directories(dir.parent_path());
   return dir;
