@@ -40,8 +40,7 @@ TEST(LimitsLogTest, ShrinksCountTheStepsSinceThePreviousOneAcrossAResume) {
   std::filesystem::create_directories(dir);
   {
     LimitsLog log(dir);
-    log.Record({.step = 1, .surprise = 0.2, .signal = 0, .soft_limit = 0.35, .limit_after = 0.36},
-               Shrunk(false));
+    log.Record({.step = 1, .surprise = 0.2, .signal = 0, .soft_limit = 0.35, .limit_after = 0.36}, Shrunk(false));
     log.Record({.step = 2,
                 .surprise = 2.0,
                 .signal = 2.0,
@@ -50,8 +49,7 @@ TEST(LimitsLogTest, ShrinksCountTheStepsSinceThePreviousOneAcrossAResume) {
                 .limit_after = 0.324,
                 .threshold = 1.5},
                Shrunk(true));
-    log.Record({.step = 3, .surprise = 0.1, .signal = 0.1, .soft_limit = 0.33, .limit_after = 0.33},
-               Shrunk(false));
+    log.Record({.step = 3, .surprise = 0.1, .signal = 0.1, .soft_limit = 0.33, .limit_after = 0.33}, Shrunk(false));
     log.Record({.step = 7, .surprise = 1.9, .signal = 1.9, .soft_limit = 0.34, .limit_after = 0.306},
                Shrunk(true));
   }
@@ -79,8 +77,7 @@ TEST(LimitsLogTest, ATrainingRunLogsEveryStepAndEveryShrinkWithTheRuleItApplied)
   const auto dir = FreshDir("limits_run");
   CreateRunFolder(dir, config, false);
   std::atomic<bool> stop{false};
-  Trainer trainer(
-      config, dir, [](const std::string&) {}, false);
+  Trainer trainer(config, dir, [](const std::string&) {}, false);
   ASSERT_TRUE(trainer.Run(stop));
 
   const auto steps = Rows(dir / kLimitsFile);
@@ -118,8 +115,7 @@ TEST(LimitsLogTest, MethodsWithoutTheSoftLimitLogTheSurpriseButNoLimit) {
   const auto dir = FreshDir("limits_none");
   CreateRunFolder(dir, config, false);
   std::atomic<bool> stop{false};
-  Trainer trainer(
-      config, dir, [](const std::string&) {}, false);
+  Trainer trainer(config, dir, [](const std::string&) {}, false);
   ASSERT_TRUE(trainer.Run(stop));
   const auto steps = Rows(dir / kLimitsFile);
   ASSERT_EQ(steps.size(), 150u);

@@ -161,8 +161,7 @@ TEST(TrainerTest, StoppedAndResumedRunEqualsUninterruptedRun) {
   EXPECT_EQ(ReadFile(whole / kLimitsFile), ReadFile(parts / kLimitsFile));
   const std::string shrinks = ReadFile(whole / kShrinksFile);
   EXPECT_EQ(shrinks, ReadFile(parts / kShrinksFile));
-  EXPECT_GT(std::count(shrinks.begin(), shrinks.end(), '\n'),
-            2);  // the header and shrinks on both sides of 130
+  EXPECT_GT(std::count(shrinks.begin(), shrinks.end(), '\n'), 2);  // the header and shrinks on both sides of 130
 }
 
 TEST(TrainerTest, CorruptNewestCheckpointFallsBackToThePreviousOne) {

@@ -3,8 +3,9 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "aprl/app/commands.h"
 #include "aprl/app/config_options.h"
@@ -99,8 +100,8 @@ void PrintLearner(const LearnerBenchmark& r, const Peaks& peaks) {
              t.critic_update);
   }
   if (r.torch_env_step) {
-    PrintRow("PyTorch " + r.torch_version + ", " + std::to_string(r.torch_threads) + " thr",
-             *r.torch_env_step, *r.torch_critic_update);
+    PrintRow("PyTorch " + r.torch_version + ", " + std::to_string(r.torch_threads) + " thr", *r.torch_env_step,
+             *r.torch_critic_update);
   } else if (!r.torch_error.empty()) {
     std::printf("PyTorch twin: %s\n", r.torch_error.c_str());
   }
@@ -134,8 +135,8 @@ void AddBenchCommand(CLI::App& app) {
     settings.torch_folder = ResolveDataPath("bench/compare");
     if (!options->algorithms.empty()) settings.algorithms = options->algorithms;
     const Peaks peaks = MeasurePeaks(settings.threads);
-    const UpdateBenchmarkResult result = RunUpdateBenchmark(
-        config.agent, settings, [](const std::string& line) { std::cerr << line << "\n"; });
+    const UpdateBenchmarkResult result =
+        RunUpdateBenchmark(config.agent, settings, [](const std::string& line) { std::cerr << line << "\n"; });
     if (options->json) {
       std::cout << ResultJson(result, peaks).dump(2) << "\n";
       return;

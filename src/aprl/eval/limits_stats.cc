@@ -22,8 +22,7 @@ SurpriseSample Summarise(const std::vector<double>& surprise, double threshold) 
   s.p50 = Percentile(surprise, 0.5);
   s.p90 = Percentile(surprise, 0.9);
   s.p99 = Percentile(surprise, 0.99);
-  const auto above =
-      std::count_if(surprise.begin(), surprise.end(), [&](double e) { return e >= threshold; });
+  const auto above = std::count_if(surprise.begin(), surprise.end(), [&](double e) { return e >= threshold; });
   s.above_threshold = static_cast<double>(above) / static_cast<double>(surprise.size());
   return s;
 }

@@ -110,7 +110,8 @@ void MethodTable(const ReportData& data, const ReportSettings& settings, ReportD
                     PlusMinus(m.wall_minutes, 1)});
   }
   doc.Table({"method", "seeds", "steps", "final velocity (m/s)", "eval velocity (m/s)", "along +x (%)",
-             "put-backs", "falls", "steps to " + target + " m/s", "wall time (min)"},
+             "put-backs", "falls",
+             "steps to " + target + " m/s", "wall time (min)"},
             rows);
 }
 
@@ -166,14 +167,14 @@ void FallRateTable(const ReportData& data, ReportDocument& doc) {
     edges = &r.stats.limit_bins;
     std::vector<std::string> row = {r.run.method, std::to_string(r.run.seed)};
     for (const LimitBin& b : r.stats.limit_bins)
-      row.push_back(b.steps == 0 ? "-"
-                                 : Fixed(b.FallsPerThousand(), 1) + " (" + std::to_string(b.steps) + ")");
+      row.push_back(b.steps == 0 ? "-" : Fixed(b.FallsPerThousand(), 1) + " (" + std::to_string(b.steps) + ")");
     bins.push_back(row);
   }
   if (edges == nullptr) return;
   doc.Paragraph("Falls per 1 000 steps at each level of A (steps taken there in brackets).");
   std::vector<std::string> header = {"method", "seed"};
-  for (const LimitBin& b : *edges) header.push_back("A " + Fixed(b.lower, 1) + "–" + Fixed(b.upper, 1));
+  for (const LimitBin& b : *edges)
+    header.push_back("A " + Fixed(b.lower, 1) + "–" + Fixed(b.upper, 1));
   doc.Table(header, bins);
 }
 

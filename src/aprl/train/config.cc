@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "aprl/core/error.h"
@@ -317,13 +318,6 @@ void UpgradeLearnerKeys(toml::table& document) {
 const std::vector<std::pair<std::string, std::string>> kOldMeanings = {{"task.hold_heading", "false"},
                                                                        {"limits.shrink_cooldown", "0"}};
 
-bool IsRunConfig(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string first;
-  std::getline(in, first);
-  return first.starts_with(kResolvedConfigHeader);
-}
-
 void KeepOldMeanings(toml::table& document) {
   for (const auto& [key, value] : kOldMeanings) {
     const size_t dot = key.find('.');
@@ -369,15 +363,19 @@ void ApplyConfigFile(const std::filesystem::path& path, Config& config) {
                      " does not exist (pass --config with a TOML file, "
                      "for example configs/aprl.toml)");
   }
+  // Read once: the text is both parsed and checked for a run folder's header.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("config file " + path.string() + " cannot be read");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   toml::table document;
   try {
-    document = toml::parse_file(path.string());
+    document = toml::parse(text, path.string());
   } catch (const toml::parse_error& e) {
     throw InputError("config file " + path.string() + " line " + std::to_string(e.source().begin.line) +
                      ": " + std::string(e.description()));
   }
   UpgradeLearnerKeys(document);
-  if (IsRunConfig(path)) KeepOldMeanings(document);
+  if (text.starts_with(kResolvedConfigHeader)) KeepOldMeanings(document);
   BuildSchema(config).Apply(document, path.string());
 }
 
