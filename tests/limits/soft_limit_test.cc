@@ -220,7 +220,7 @@ TEST(SoftLimitTest, SaveAndRestoreContinueIdentically) {
 TEST(SoftLimitTest, RestoreRefusesOtherLayouts) {
   SoftLimit limit(Small());
   std::vector<double> state = limit.SaveState();
-  EXPECT_EQ(state[0], 2.0);  // layout version first
+  EXPECT_EQ(state[0], 3.0);  // layout version first
   state[0] = 99;
   EXPECT_THROW(limit.RestoreState(state), InputError);
   state = limit.SaveState();
@@ -236,8 +236,77 @@ TEST(SoftLimitTest, ACheckpointOfLayoutOneStillLoadsWithoutSurpriseStatistics) {
   EXPECT_EQ(limit.counter(), 3);
   EXPECT_EQ(limit.growth_start(), 0.25);
   EXPECT_EQ(limit.shrinks(), 4);
-  EXPECT_EQ(limit.SaveState(), (std::vector<double>{2, 3, 0.25, 0, 0, 4, 1, 0, 0, 0}));
+  EXPECT_EQ(limit.SaveState(), (std::vector<double>{3, 3, 0.25, 0, 0, 4, 1, 0, 0, 0, 0, 0}));
   EXPECT_THROW(limit.RestoreState({1, 3, 0.25, 0, 0, 4, 1, 0, 0, 0}), InputError);  // layout 1 has 7 values
+}
+
+TEST(SoftLimitTest, ACheckpointOfLayoutTwoLoadsWithTheScheduleAtItsStart) {
+  SoftLimit limit(Small());
+  // Layout 2: the surprise statistics, but no schedule step j or dip (before recovery_steps).
+  limit.RestoreState({2, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7});
+  EXPECT_EQ(limit.SaveState(), (std::vector<double>{3, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 0}));
+  EXPECT_THROW(limit.RestoreState({2, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 0}), InputError);
+  EXPECT_THROW(limit.RestoreState({3, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 1.5}), InputError);  // dip > 1
+}
+
+// R = 2: after a shrink A climbs back to the schedule 0.2 → 0.6 (N = 4) in two steps, where Algorithm 1
+// restarts a 4-step ramp from the shrunk value.
+TEST(SoftLimitTest, RecoveryClimbsBackToTheScheduleInsteadOfRestartingTheRamp) {
+  LimitsSettings s = Small();
+  s.growth_steps = 8;  // schedule: 0.2 + 0.05·j
+  s.recovery_steps = 2;
+  SoftLimit limit(s);
+  EXPECT_NEAR(limit.Observe(kCalm, false, 1).soft_limit, 0.25, 1e-15);  // before a shrink: the schedule
+  EXPECT_NEAR(limit.Observe(kCalm, false, 1).soft_limit, 0.30, 1e-15);
+  const SoftLimitEvent e = limit.Observe(5.0, false, 1);  // j = 3: A_curr = 0.35, shrunk to 0.315
+  EXPECT_TRUE(e.shrunk);
+  EXPECT_NEAR(e.soft_limit, 0.35, 1e-15);
+  EXPECT_NEAR(limit.value(), 0.315, 1e-15);
+  EXPECT_EQ(limit.counter(), 0);
+  // j = 4: S = 0.40, half the dip 0.035 still open; j = 5: closed, back on the schedule.
+  EXPECT_NEAR(limit.Observe(kCalm, false, 1).soft_limit, 0.40 - 0.0175, 1e-15);
+  EXPECT_NEAR(limit.Observe(kCalm, false, 1).soft_limit, 0.45, 1e-15);
+  EXPECT_NEAR(limit.Observe(kCalm, false, 1).soft_limit, 0.50, 1e-15);
+  // A shrink inside a dip deepens it: at j = 7 (S 0.55) A 0.495; again at j = 8 (S 0.6, dip half open).
+  EXPECT_NEAR(limit.Observe(5.0, false, 1).soft_limit, 0.55, 1e-15);
+  const double first = 0.9 * 0.55;
+  EXPECT_NEAR(limit.value(), first, 1e-15);
+  const double at_j8 = 0.6 - (0.55 - first) / 2;
+  EXPECT_NEAR(limit.Observe(5.0, false, 1).soft_limit, at_j8, 1e-15);
+  EXPECT_NEAR(limit.value(), 0.9 * at_j8, 1e-15);
+  EXPECT_EQ(limit.shrinks(), 3);
+}
+
+TEST(SoftLimitTest, ResetKeepsTheOpenDipAndTheLimitUnchanged) {
+  LimitsSettings s = Small();
+  s.recovery_steps = 4;
+  s.reset_interval = 2;  // utd 1: a reset when i reaches 3
+  SoftLimit limit(s);
+  limit.Observe(kCalm, false, 1);  // j = 1, i = 1: 0.3
+  limit.Observe(5.0, false, 1);    // j = 2: 0.4 → 0.36, dip 0.04
+  limit.Observe(kCalm, false, 1);  // j = 3, i = 1: 0.5 − 0.03
+  limit.Observe(kCalm, false, 1);  // i = 2: 0.6 − 0.02
+  const SoftLimitEvent reset = limit.Observe(kCalm, false, 1);  // i = 3 > 2: reset; 0.6 − 0.01
+  EXPECT_TRUE(reset.reset_networks);
+  EXPECT_NEAR(reset.soft_limit, 0.59, 1e-15);
+  EXPECT_NEAR(limit.value(), 0.59, 1e-15);  // the dip left (0.01) now closes over R from here
+  EXPECT_NEAR(limit.Observe(kCalm, false, 1).soft_limit, 0.6 - 0.0075, 1e-15);
+}
+
+TEST(SoftLimitTest, RecoveryCheckpointContinuesIdentically) {
+  LimitsSettings s = Small();
+  s.recovery_steps = 3;
+  s.growth_steps = 10;
+  SoftLimit a(s);
+  const double errors[] = {0.1, 2.0, 0.1, 0.2, 3.0, 0.1, 0.1, 2.0, 0.1, 0.1, 0.1, 0.1};
+  for (int i = 0; i < 5; ++i) a.Observe(errors[i], false, 1);
+  SoftLimit b(s);
+  b.RestoreState(a.SaveState());
+  for (int i = 5; i < 12; ++i) {
+    EXPECT_EQ(a.Observe(errors[i], false, 1).soft_limit, b.Observe(errors[i], false, 1).soft_limit) << i;
+  }
+  EXPECT_EQ(a.schedule_steps(), 12);
+  EXPECT_EQ(b.SaveState(), a.SaveState());
 }
 
 TEST(SoftLimitTest, WithoutShrinkAtFallsOnlyASurvivedSurpriseShrinks) {

@@ -38,6 +38,12 @@ struct LimitsSettings {
   // With a cooldown a burst shrinks once: 65–90 % of Algorithm 1's shrinks came within 200 steps of the
   // previous one, the echo of that shrink rather than new dynamics (docs/results/README.md).
   int shrink_cooldown = 500;
+  // R: steps over which A climbs back to the growth schedule after a shrink. 0 = Algorithm 1, where a shrink
+  // restarts a fresh N-step ramp from the shrunk value: measured here, shrinks every ~6 000 steps then hold A
+  // near 0.4 (each ramp regains 0.05 before the next shrink takes 0.04), never near A_end. With R > 0 the
+  // schedule (A_start → A_end over N steps since the run began) goes on, a shrink opens a dip below it
+  // (to shrink_factor·A), and the dip closes linearly over R steps; a shrink within a dip deepens it.
+  int recovery_steps = 0;
   // Whether a fall's own transition may shrink A ("newest" signal). A fall is always surprising, so with false
   // only the surprises the robot survives shrink the limit. Issue 16's candidate; true = Algorithm 1.
   bool shrink_at_falls = true;

@@ -11,9 +11,12 @@ namespace aprl {
 namespace {
 
 // Bumped whenever SaveState's layout changes, so an old checkpoint is refused instead of misread.
-constexpr double kStateLayoutVersion = 2;
-constexpr size_t kStateSize = 10;
-// Layout 1 (before threshold_z) lacks the last three values; its checkpoints still load, with no statistics.
+constexpr double kStateLayoutVersion = 3;
+constexpr size_t kStateSize = 12;
+// Older layouts still load: 2 (before recovery_steps) lacks the last two values (j and the dip start at 0,
+// which only recovery_steps reads, and a folder of that age runs without it); 1 (before threshold_z) also
+// lacks the three surprise statistics before them.
+constexpr size_t kStateSizeV2 = 10;
 constexpr size_t kStateSizeV1 = 7;
 constexpr double kEmaFactor = 0.5;  // weight of the newest error in the released code's EMA
 
@@ -31,6 +34,7 @@ SoftLimit::SoftLimit(const LimitsSettings& settings) : settings_(settings), grow
   Require(settings.shrink_threshold >= 0, "shrink_threshold must be at least 0");
   Require(settings.reset_interval >= 0, "reset_interval must be at least 0");
   Require(settings.shrink_cooldown >= 0, "shrink_cooldown must be at least 0");
+  Require(settings.recovery_steps >= 0, "recovery_steps must be at least 0");
   Require(settings.threshold_z >= 0, "threshold_z must be at least 0");
   Require(settings.threshold_halflife >= 1, "threshold_halflife must be at least 1");
   Require(settings.min_restart >= 0 && settings.min_restart <= settings.start,
@@ -40,8 +44,18 @@ SoftLimit::SoftLimit(const LimitsSettings& settings) : settings_(settings), grow
 }
 
 double SoftLimit::LimitAt(int64_t i) const {
+  if (settings_.recovery_steps > 0) return Schedule() - OpenDip(i);
   const double alpha = std::clamp(static_cast<double>(i) / settings_.growth_steps, 0.0, 1.0);
   return alpha * settings_.end + (1.0 - alpha) * growth_start_;
+}
+
+double SoftLimit::Schedule() const {
+  const double alpha = std::clamp(static_cast<double>(schedule_steps_) / settings_.growth_steps, 0.0, 1.0);
+  return alpha * settings_.end + (1.0 - alpha) * settings_.start;
+}
+
+double SoftLimit::OpenDip(int64_t i) const {
+  return dip_ * (1.0 - std::clamp(static_cast<double>(i) / settings_.recovery_steps, 0.0, 1.0));
 }
 
 double SoftLimit::value() const { return LimitAt(counter_); }
@@ -73,12 +87,14 @@ void SoftLimit::Shrink(double current) {
   growth_start_ = settings_.restart_from_start
                       ? settings_.start
                       : std::max(settings_.min_restart, settings_.shrink_factor * current);
+  dip_ = std::max(0.0, Schedule() - growth_start_);
   ++shrinks_;
 }
 
 SoftLimitEvent SoftLimit::Observe(double dynamics_error, bool fell, int updates_per_step) {
   SoftLimitEvent event;
   ++counter_;
+  ++schedule_steps_;
   event.soft_limit = LimitAt(counter_);
   event.threshold = Threshold();
   if (settings_.adaptive) {
@@ -106,6 +122,7 @@ SoftLimitEvent SoftLimit::Observe(double dynamics_error, bool fell, int updates_
   if (settings_.reset_interval > 0 &&
       counter_ * static_cast<int64_t>(updates_per_step) > static_cast<int64_t>(settings_.reset_interval)) {
     event.reset_networks = true;
+    dip_ = OpenDip(counter_);
     counter_ = 0;
     ++resets_;
   }
@@ -123,26 +140,29 @@ std::vector<double> SoftLimit::SaveState() const {
           static_cast<double>(resets_),
           log_mean_,
           log_variance_,
-          static_cast<double>(log_count_)};
+          static_cast<double>(log_count_),
+          static_cast<double>(schedule_steps_),
+          dip_};
 }
 
 void SoftLimit::RestoreState(const std::vector<double>& state) {
-  const bool v1 = !state.empty() && state[0] == 1 && state.size() == kStateSizeV1;
-  if (state.empty() || (state[0] != kStateLayoutVersion && !v1)) {
+  const double version = state.empty() ? 0 : state[0];
+  const size_t expected = version == 1 ? kStateSizeV1 : version == 2 ? kStateSizeV2 : kStateSize;
+  if (state.empty() || (version != 1 && version != 2 && version != kStateLayoutVersion)) {
     throw InputError("soft limit state has layout version " +
                      (state.empty() ? std::string("(none)") : std::to_string(state[0])) + ", expected " +
                      std::to_string(static_cast<int>(kStateLayoutVersion)) +
                      "; the checkpoint was written by another version of aprl");
   }
-  if (!v1 && state.size() != kStateSize) {
+  if (state.size() != expected) {
     throw InputError("soft limit state has " + std::to_string(state.size()) + " values, expected " +
-                     std::to_string(kStateSize) + "; the checkpoint is damaged");
+                     std::to_string(expected) + "; the checkpoint is damaged");
   }
+  // Values a layout lacks read as 0.
+  auto at = [&](size_t k) { return k < state.size() ? state[k] : 0.0; };
   const double growth_start = state[2];
-  if (!(state[1] >= 0) || !(growth_start >= 0 && growth_start <= 1) || !(state[5] >= 0) || !(state[6] >= 0)) {
-    throw InputError("soft limit state holds values out of range; the checkpoint is damaged");
-  }
-  if (!v1 && (!(state[8] >= 0) || !(state[9] >= 0))) {
+  if (!(state[1] >= 0) || !(growth_start >= 0 && growth_start <= 1) || !(state[5] >= 0) || !(state[6] >= 0) ||
+      !(at(8) >= 0) || !(at(9) >= 0) || !(at(10) >= 0) || !(at(11) >= 0 && at(11) <= 1)) {
     throw InputError("soft limit state holds values out of range; the checkpoint is damaged");
   }
   counter_ = static_cast<int64_t>(state[1]);
@@ -151,9 +171,11 @@ void SoftLimit::RestoreState(const std::vector<double>& state) {
   ema_set_ = state[4] != 0;
   shrinks_ = static_cast<int64_t>(state[5]);
   resets_ = static_cast<int64_t>(state[6]);
-  log_mean_ = v1 ? 0 : state[7];
-  log_variance_ = v1 ? 0 : state[8];
-  log_count_ = v1 ? 0 : static_cast<int64_t>(state[9]);
+  log_mean_ = at(7);
+  log_variance_ = at(8);
+  log_count_ = static_cast<int64_t>(at(9));
+  schedule_steps_ = static_cast<int64_t>(at(10));
+  dip_ = at(11);
 }
 
 }  // namespace aprl

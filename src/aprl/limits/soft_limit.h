@@ -30,6 +30,9 @@ struct SoftLimitEvent {
 //        (A_i is floored at min_restart, 0 by default, so the default is line 11 as written)
 //   5. if ∇_M > 0 and i·rr > ∇_M:                  (lines 19-20)
 //        reset_networks, i ← 0, resets += 1 (A_i is kept, so growth restarts from A_i)
+// With recovery_steps R > 0, line 8 becomes A_curr ← S(j) − d·(1 − clip(i / R, 0, 1)), S(j) the schedule
+// α(j)·A_end + (1 − α(j))·A_start at j steps since the run began (never reset), d the dip: a shrink sets
+// d ← S(j) − A_i (A_i as in step 4), a reset keeps the dip still open (d ← d·(1 − clip(i / R)), A unchanged).
 // The updates never change i, so deciding the reset (step 5) before them gives the paper's answer; the
 // caller re-initialises the networks after this step's updates, where line 20 stands.
 // The "ema_at_falls" signal (the released code, spec §6.8) replaces step 4: only when the step ended in a
@@ -52,8 +55,9 @@ class SoftLimit {
 
   int64_t shrinks() const { return shrinks_; }
   int64_t resets() const { return resets_; }
-  int64_t counter() const { return counter_; }           // i
-  double growth_start() const { return growth_start_; }  // A_i
+  int64_t counter() const { return counter_; }                // i
+  double growth_start() const { return growth_start_; }       // A_i
+  int64_t schedule_steps() const { return schedule_steps_; }  // j, for recovery_steps
   // The released code's EMA; meaningful only while ema_set().
   double ema() const { return ema_; }
   bool ema_set() const { return ema_set_; }
@@ -64,8 +68,12 @@ class SoftLimit {
   void RestoreState(const std::vector<double>& state);
 
  private:
-  // A for counter i from the current A_i (line 7-8).
+  // A for counter i from the current A_i (line 7-8), or from the schedule and the dip (recovery_steps).
   double LimitAt(int64_t i) const;
+  // S(j): the growth schedule from the run's start, which recovery_steps climbs back to.
+  double Schedule() const;
+  // The part of the dip still open at counter i (recovery_steps).
+  double OpenDip(int64_t i) const;
   // The Δ a surprise is compared with now (threshold_z), and the running log-surprise statistics' update.
   double Threshold() const;
   void AddSurprise(double dynamics_error);
@@ -73,9 +81,11 @@ class SoftLimit {
   void Shrink(double current);
 
   LimitsSettings settings_;
-  int64_t counter_ = 0;  // i of Algorithm 1: steps since the growth (re)started
-  double growth_start_;  // A_i
-  double ema_ = 0;       // released code's EMA of the error at falls
+  int64_t counter_ = 0;         // i of Algorithm 1: steps since the growth (re)started
+  double growth_start_;         // A_i
+  int64_t schedule_steps_ = 0;  // j: steps since the run began (recovery_steps)
+  double dip_ = 0;              // d: depth below the schedule at the last shrink (recovery_steps)
+  double ema_ = 0;              // released code's EMA of the error at falls
   bool ema_set_ = false;
   int64_t shrinks_ = 0, resets_ = 0;
   // Running mean and variance of log-surprise for threshold_z, and how many steps they hold.

@@ -152,6 +152,9 @@ void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
               "floor of the value growth restarts from after a shrink; 0 = Algorithm 1 as written");
   s.AddInt("limits.shrink_cooldown", &c.shrink_cooldown, 0, std::numeric_limits<int>::max(),
            "steps of growth after a shrink or reset before a surprise may shrink again; 0 = Algorithm 1");
+  s.AddInt("limits.recovery_steps", &c.recovery_steps, 0, std::numeric_limits<int>::max(),
+           "R, steps over which A climbs back to the growth schedule after a shrink; 0 = Algorithm 1 (a "
+           "fresh N-step ramp from the shrunk value)");
   s.AddBool("limits.shrink_at_falls", &c.shrink_at_falls,
             "whether a fall's own transition may shrink the limit; true = Algorithm 1");
   s.AddDouble("limits.threshold_z", &c.threshold_z, 0.0, 100.0,
