@@ -34,6 +34,9 @@ constexpr int kBatch = 256;             // DroQ's minibatch
 constexpr int kCriticInputs = 60 + 12;  // observation + action
 constexpr int kHidden = 256;            // critic_hidden = [256, 256]
 constexpr double kMaxRelativeError = 1e-3;
+// BF16 keeps 8 significant bits: each operand is rounded by up to 2⁻⁹ of itself, so a product of random
+// operands differs from the FP32 one by about 3e-3 (relative); the FP32 accumulation adds nothing to that.
+constexpr double kMaxRelativeErrorBf16 = 1e-2;
 
 // C[m×n] = op(A) op(B), op transposing where the flag says so (A is then stored k×m, B n×k).
 struct GemmShape {
@@ -94,6 +97,7 @@ struct Kernel {
   std::string name;
   std::vector<int> threads;
   ProductMaker make;
+  double max_relative_error = kMaxRelativeError;
 };
 
 Product MakeEigen(const GemmShape& s, int threads, Operands& ops, std::string*, std::string*) {
@@ -153,11 +157,26 @@ Product MakeDnnlSgemm(const GemmShape& s, int threads, Operands& ops, std::strin
   };
 }
 
+// An operand of the product over FP32 `data` with the given dims and strides: the data itself, or with bf16
+// a BF16 copy of it in the same layout, converted here, once.
+dnnl::memory Operand(float* data, const dnnl::memory::dims& dims, const dnnl::memory::dims& strides,
+                     bool bf16, const dnnl::engine& engine, dnnl::stream& stream) {
+  using dnnl::memory;
+  memory f32({dims, memory::data_type::f32, strides}, engine, data);
+  if (!bf16) return f32;
+  memory converted({dims, memory::data_type::bf16, strides}, engine);
+  dnnl::reorder(f32, converted).execute(stream, f32, converted);
+  stream.wait();
+  return converted;
+}
+
 // The matmul primitive is built once per shape, as a layer would keep it. Its fast paths want a row-major
 // destination, so it computes the row-major Cᵀ = op(B)ᵀ op(A)ᵀ, reading the operands through strides.
-// The label names the implementation oneDNN chose ("ref" is its slow reference code).
-Product MakeDnnlMatmul(const GemmShape& s, int threads, Operands& ops, std::string* error,
-                       std::string* label) {
+// The label names the implementation oneDNN chose ("ref" is its slow reference code). With bf16 the two
+// operands are converted to BF16 once, outside the timed product (as a layer would keep its weights in BF16
+// and write its activations in BF16 from the previous product's epilogue), and C accumulates in FP32.
+Product MakeDnnlMatmulOf(const GemmShape& s, int threads, Operands& ops, bool bf16, std::string* error,
+                         std::string* label) {
   using dnnl::memory;
   omp_set_num_threads(threads);  // the primitive splits its work for the thread count it is created with
   struct State {
@@ -169,17 +188,19 @@ Product MakeDnnlMatmul(const GemmShape& s, int threads, Operands& ops, std::stri
   try {
     auto state = std::make_shared<State>();
     const memory::dim lda = ops.a.rows(), ldb = ops.b.rows(), ldc = ops.c.rows();
-    const memory::desc src_md({s.n, s.k}, memory::data_type::f32,
-                              s.trans_b ? memory::dims{1, ldb} : memory::dims{ldb, 1});
-    const memory::desc weights_md({s.k, s.m}, memory::data_type::f32,
-                                  s.trans_a ? memory::dims{1, lda} : memory::dims{lda, 1});
+    const memory::data_type type = bf16 ? memory::data_type::bf16 : memory::data_type::f32;
+    const memory::dims src_strides = s.trans_b ? memory::dims{1, ldb} : memory::dims{ldb, 1};
+    const memory::dims weights_strides = s.trans_a ? memory::dims{1, lda} : memory::dims{lda, 1};
+    const memory::desc src_md({s.n, s.k}, type, src_strides), weights_md({s.k, s.m}, type, weights_strides);
     const memory::desc dst_md({s.n, s.m}, memory::data_type::f32, memory::dims{ldc, 1});
     const dnnl::matmul::primitive_desc pd(dnnl::matmul::desc(src_md, weights_md, dst_md), state->engine);
     *label = pd.impl_info_str();
     state->matmul = dnnl::matmul(pd);
-    state->args = {{DNNL_ARG_SRC, memory(src_md, state->engine, ops.b.data())},
-                   {DNNL_ARG_WEIGHTS, memory(weights_md, state->engine, ops.a.data())},
-                   {DNNL_ARG_DST, memory(dst_md, state->engine, ops.c.data())}};
+    state->args = {
+        {DNNL_ARG_SRC, Operand(ops.b.data(), {s.n, s.k}, src_strides, bf16, state->engine, state->stream)},
+        {DNNL_ARG_WEIGHTS,
+         Operand(ops.a.data(), {s.k, s.m}, weights_strides, bf16, state->engine, state->stream)},
+        {DNNL_ARG_DST, memory(dst_md, state->engine, ops.c.data())}};
     return [state] {
       state->matmul.execute(state->stream, state->args);
       state->stream.wait();
@@ -188,6 +209,16 @@ Product MakeDnnlMatmul(const GemmShape& s, int threads, Operands& ops, std::stri
     *error = std::string("oneDNN matmul: ") + e.what();
     return {};
   }
+}
+
+Product MakeDnnlMatmul(const GemmShape& s, int threads, Operands& ops, std::string* error,
+                       std::string* label) {
+  return MakeDnnlMatmulOf(s, threads, ops, false, error, label);
+}
+
+Product MakeDnnlMatmulBf16(const GemmShape& s, int threads, Operands& ops, std::string* error,
+                           std::string* label) {
+  return MakeDnnlMatmulOf(s, threads, ops, true, error, label);
 }
 #endif
 
@@ -202,6 +233,7 @@ std::vector<Kernel> AvailableKernels() {
 #ifdef APRL_HAVE_DNNL
   kernels.push_back({"onednn_sgemm", {1, 2}, MakeDnnlSgemm});
   kernels.push_back({"onednn_matmul", {1, 2}, MakeDnnlMatmul});
+  kernels.push_back({"onednn_matmul_bf16", {1, 2}, MakeDnnlMatmulBf16, kMaxRelativeErrorBf16});
 #endif
   return kernels;
 }
@@ -225,7 +257,7 @@ void RunGemm(benchmark::State& state, const Kernel& kernel, const GemmShape& sha
   }
   product();
   const double relative_error = RelativeError(shape, ops);
-  if (!(relative_error <= kMaxRelativeError)) {
+  if (!(relative_error <= kernel.max_relative_error)) {
     error = "product differs from Eigen's by " + std::to_string(relative_error) + " (relative)";
     std::cerr << kernel.name << " " << shape.name << ": " << error << "\n";
     state.SkipWithError(error.c_str());
