@@ -11,10 +11,11 @@ namespace aprl {
 namespace {
 
 // Small numbers so every value can be checked by hand: A grows 0.2 → 0.6 over 4 steps. Algorithm 1 as
-// written (no cooldown), so that each test sees every shrink its surprises ask for.
+// written (no cooldown, a shrink restarts the ramp), so that each test sees every shrink its surprises ask for.
 LimitsSettings Small() {
   LimitsSettings s;
   s.shrink_cooldown = 0;
+  s.recovery_steps = 0;
   s.start = 0.2;
   s.end = 0.6;
   s.growth_steps = 4;
@@ -373,6 +374,9 @@ TEST(SoftLimitTest, ByDefaultASurpriseShrinksOnlyAfterFiveHundredStepsOfGrowth) 
   EXPECT_TRUE(limit.Observe(5.0, false, 20).shrunk);   // step 501
   EXPECT_FALSE(limit.Observe(5.0, false, 20).shrunk);  // the echo right after it
   EXPECT_EQ(limit.shrinks(), 1);
+  // and A climbs back to the schedule (0.35 + 0.25·j/30 000) within 5 000 steps, not a fresh 30 000-step ramp
+  for (int i = 0; i < 5000; ++i) limit.Observe(0.0, false, 20);
+  EXPECT_NEAR(limit.value(), 0.35 + 0.25 * 5502 / 30000.0, 1e-12);
 }
 
 }  // namespace

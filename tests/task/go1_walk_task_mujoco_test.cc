@@ -90,7 +90,9 @@ TEST(Go1WalkTaskMujocoTest, CheckpointOfTaskAndRobotContinuesBitForBit) {
 
 TEST(Go1WalkTaskMujocoTest, NominalPoseStandsWithRewardNearStandingValue) {
   MujocoGo1 robot(FlatScene(), RobotSettings{}, 0);
-  Go1WalkTask task(robot, TaskSettings{}, RewardSettings{}, 0.05, 0);
+  RewardSettings released;  // the released reward, whose standing value spec §4 gives
+  released.lateral_weight = 0;
+  Go1WalkTask task(robot, TaskSettings{}, released, 0.05, 0);
   task.Reset();
   double late_reward = 0;
   for (int i = 0; i < 60; ++i) {

@@ -162,7 +162,9 @@ TEST(WalkRewardTest, YawChangeTerm) {
 }
 
 TEST(WalkRewardTest, AHeldHeadingPaysTheSpeedAlongItAndScoresItsError) {
-  WalkReward reward(RewardSettings{}, kDt);
+  RewardSettings settings;
+  settings.lateral_weight = 0;  // the speed across the heading: the test below
+  WalkReward reward(settings, kDt);
   const RobotState s = Standing();
   reward.Reset(s, EulerXYZ(s.orientation));
   const Eigen::Vector3d v(1.2, 0.4, 0);
@@ -219,8 +221,9 @@ TEST(WalkRewardTest, YawChangeWindowAverages) {
   EXPECT_NEAR(second, 4 * std::sqrt(2.0) * 0.1 * (1.0 - 0.9 * std::pow(0.5, 1.6) + 0.1), 1e-12);
 }
 
-TEST(WalkRewardTest, StandingStillWithVelocityNoiseGivesAboutThreePointThree) {
-  WalkReward reward(RewardSettings{}, kDt);
+// Mean reward per step of a robot standing still, its observed velocity noise of 0.05 m/s per axis.
+double StandingStillReward(const RewardSettings& settings) {
+  WalkReward reward(settings, kDt);
   const RobotState s = Standing();
   reward.Reset(s, EulerXYZ(s.orientation));
   Rng rng(3, "test");
@@ -230,9 +233,18 @@ TEST(WalkRewardTest, StandingStillWithVelocityNoiseGivesAboutThreePointThree) {
     const Eigen::Vector3d noise(0.05 * rng.Normal(), 0.05 * rng.Normal(), 0.05 * rng.Normal());
     sum += reward.Compute(s, EulerXYZ(s.orientation), noise, kZeroAction).total();
   }
+  return sum / kSteps;
+}
+
+TEST(WalkRewardTest, StandingStillWithVelocityNoiseGivesAboutThreePointThree) {
+  RewardSettings released;
+  released.lateral_weight = 0;
   // 0.8 + 0.75 + 1.0 + 4·(0.1 + E|v| ≈ 0.08)·1.1 ≈ 3.34, plus ≈ 0.24 from the velocity term, whose bound is
   // steeper for positive than for negative noise.
-  EXPECT_NEAR(sum / kSteps, 3.3 + 0.24, 0.1);
+  const double standing = StandingStillReward(released);
+  EXPECT_NEAR(standing, 3.3 + 0.24, 0.1);
+  // The lateral term takes E|noise_y| = 0.05·√(2/π) ≈ 0.04 m/s off the paid speed, where the bound is steep.
+  EXPECT_LT(StandingStillReward(RewardSettings{}), standing - 0.5);
 }
 
 TEST(WalkRewardTest, UnknownTermNameThrows) { EXPECT_THROW(RewardTerms{}.at("energy"), std::out_of_range); }

@@ -137,7 +137,9 @@ TEST(ConfigTest, ARunFolderWrittenBeforeAKeyKeepsTheOldMeaningAPresetGetsTheDefa
   const std::string old_run = std::string(kResolvedConfigHeader) + ": ...\n\n[task]\naction_range = 1.0\n";
   const Config old = LoadConfig(WriteFile("old_run.toml", old_run), {});
   EXPECT_FALSE(old.task.hold_heading);
-  EXPECT_EQ(old.limits.shrink_cooldown, 0);  // nor this one
+  EXPECT_EQ(old.limits.shrink_cooldown, 0);  // nor these
+  EXPECT_EQ(old.limits.recovery_steps, 0);
+  EXPECT_EQ(old.reward.lateral_weight, 0.0);
   EXPECT_FALSE(LoadConfig(WriteFile("old_run_no_task.toml", std::string(kResolvedConfigHeader) + "\n"), {})
                    .task.hold_heading);
   // A file that says it keeps its value; a preset without the header gets the default.

@@ -42,9 +42,12 @@ TEST(PresetsTest, APRLWaitsAfterAShrinkAndAprlPaperIsAlgorithmOneAsWritten) {
   EXPECT_TRUE(Preset("aprl").task.hold_heading);
   const Config paper = Preset("aprl_paper");
   EXPECT_EQ(paper.limits.shrink_cooldown, 0);
-  // The one thing it changes: with the cooldown set back, it is the aprl preset.
+  EXPECT_EQ(paper.limits.recovery_steps, 0);
+  EXPECT_GT(Preset("aprl").limits.recovery_steps, 0);
+  // The one thing it changes, the surprise rule: with the cooldown and the recovery set back, it is aprl.
   Config same = paper;
   same.limits.shrink_cooldown = Preset("aprl").limits.shrink_cooldown;
+  same.limits.recovery_steps = Preset("aprl").limits.recovery_steps;
   EXPECT_EQ(ConfigToToml(same), ConfigToToml(Preset("aprl")));
 }
 
@@ -65,6 +68,8 @@ TEST(PresetsTest, ReferenceIsTheReleasedCode) {
   EXPECT_DOUBLE_EQ(c.sim.physics_dt, 0.005);
   EXPECT_FALSE(c.task.hold_heading);  // its target heading is the current one
   EXPECT_EQ(c.limits.shrink_cooldown, 0);
+  EXPECT_EQ(c.limits.recovery_steps, 0);
+  EXPECT_EQ(c.reward.lateral_weight, 0.0);
 }
 
 }  // namespace

@@ -43,7 +43,9 @@ struct LimitsSettings {
   // near 0.4 (each ramp regains 0.05 before the next shrink takes 0.04), never near A_end. With R > 0 the
   // schedule (A_start → A_end over N steps since the run began) goes on, a shrink opens a dip below it
   // (to shrink_factor·A), and the dip closes linearly over R steps; a shrink within a dip deepens it.
-  int recovery_steps = 0;
+  // Screened on seeds 5–7 (docs/results/README.md): R = 5 000 against 0, eval velocity 0.777 against 0.742
+  // m/s, 0.3 m/s reached at step 11 000 against 16 000, falls 70 against 64.
+  int recovery_steps = 5000;
   // Whether a fall's own transition may shrink A ("newest" signal). A fall is always surprising, so with false
   // only the surprises the robot survives shrink the limit. Issue 16's candidate; true = Algorithm 1.
   bool shrink_at_falls = true;

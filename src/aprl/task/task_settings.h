@@ -33,7 +33,9 @@ struct RewardSettings {
   double heading_margin_deg = 10.0;
   // Share of the speed across the (held) heading subtracted from the speed that the velocity term pays:
   // without it, a sideways crab of a few cm/s costs almost nothing and walks the robot off its path.
-  double lateral_weight = 0.0;
+  // Screened on seeds 5–6 (docs/results/README.md): 1.0 against 0 cut the put-backs per 20 s from 2.3 and
+  // 3.3 to 0.7 and 1.0, and the evaluation velocity rose (0.746 → 1.008, 0.691 → 0.950 m/s).
+  double lateral_weight = 1.0;
   // −w·‖a‖² of the policy action: the reward_reg baseline's control cost; 0 leaves the paper's reward.
   double action_cost_weight = 0.0;
 };

@@ -319,7 +319,9 @@ void UpgradeLearnerKeys(toml::table& document) {
 // Keys whose default changed after run folders were written without them: such a run ran with the value
 // given here. A preset or a user's file that lacks one gets today's default.
 const std::vector<std::pair<std::string, std::string>> kOldMeanings = {{"task.hold_heading", "false"},
-                                                                       {"limits.shrink_cooldown", "0"}};
+                                                                       {"limits.shrink_cooldown", "0"},
+                                                                       {"limits.recovery_steps", "0"},
+                                                                       {"reward.lateral_weight", "0.0"}};
 
 void KeepOldMeanings(toml::table& document) {
   for (const auto& [key, value] : kOldMeanings) {
