@@ -55,6 +55,7 @@ double SoftLimit::Schedule() const {
 }
 
 double SoftLimit::OpenDip(int64_t i) const {
+  if (settings_.recovery_steps <= 0) return 0;
   return dip_ * (1.0 - std::clamp(static_cast<double>(i) / settings_.recovery_steps, 0.0, 1.0));
 }
 
@@ -87,7 +88,7 @@ void SoftLimit::Shrink(double current) {
   growth_start_ = settings_.restart_from_start
                       ? settings_.start
                       : std::max(settings_.min_restart, settings_.shrink_factor * current);
-  dip_ = std::max(0.0, Schedule() - growth_start_);
+  if (settings_.recovery_steps > 0) dip_ = std::max(0.0, Schedule() - growth_start_);
   ++shrinks_;
 }
 
