@@ -20,6 +20,12 @@ constexpr size_t kStateSizeV2 = 10;
 constexpr size_t kStateSizeV1 = 7;
 constexpr double kEmaFactor = 0.5;  // weight of the newest error in the released code's EMA
 
+// The linear growth of Algorithm 1 lines 7–8: `from` after 0 steps, `to` after n steps and beyond.
+double Ramp(double from, double to, int64_t steps, int n) {
+  const double alpha = std::clamp(static_cast<double>(steps) / n, 0.0, 1.0);
+  return alpha * to + (1.0 - alpha) * from;
+}
+
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("limits: " + what);
 }
@@ -45,13 +51,11 @@ SoftLimit::SoftLimit(const LimitsSettings& settings) : settings_(settings), grow
 
 double SoftLimit::LimitAt(int64_t i) const {
   if (settings_.recovery_steps > 0) return Schedule() - OpenDip(i);
-  const double alpha = std::clamp(static_cast<double>(i) / settings_.growth_steps, 0.0, 1.0);
-  return alpha * settings_.end + (1.0 - alpha) * growth_start_;
+  return Ramp(growth_start_, settings_.end, i, settings_.growth_steps);
 }
 
 double SoftLimit::Schedule() const {
-  const double alpha = std::clamp(static_cast<double>(schedule_steps_) / settings_.growth_steps, 0.0, 1.0);
-  return alpha * settings_.end + (1.0 - alpha) * settings_.start;
+  return Ramp(settings_.start, settings_.end, schedule_steps_, settings_.growth_steps);
 }
 
 double SoftLimit::OpenDip(int64_t i) const {
