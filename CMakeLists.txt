@@ -49,6 +49,17 @@ target_link_libraries(aprl_core PUBLIC
   Eigen3::Eigen mujoco::mujoco tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
   OpenMP::OpenMP_CXX Threads::Threads ${OSMESA_LIBRARY})
 
+# oneDNN's matmul, for the agent.matmul kernels onednn and onednn_bf16 (Debian's libdnnl-dev, installed by
+# scripts/install_deps.sh); a build without it runs Eigen's products only and says so when asked for more.
+find_package(dnnl CONFIG QUIET)
+if(dnnl_FOUND)
+  target_link_libraries(aprl_core PUBLIC DNNL::dnnl)
+  target_compile_definitions(aprl_core PUBLIC APRL_HAVE_DNNL)
+  message(STATUS "aprl: oneDNN ${dnnl_VERSION} found, agent.matmul may name it")
+else()
+  message(STATUS "aprl: no oneDNN (libdnnl-dev): agent.matmul = eigen only")
+endif()
+
 file(GLOB APRL_APP_SOURCES CONFIGURE_DEPENDS src/aprl/app/*.cc)
 add_executable(aprl ${APRL_APP_SOURCES})
 target_link_libraries(aprl PRIVATE aprl_core CLI11::CLI11)

@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libeigen3-dev            # network layers
+  libdnnl-dev              # oneDNN matmul: agent.matmul = onednn / onednn_bf16 (issue 18)
   libmujoco-dev libqhull-dev  # physics (MuJoCo 2.2.2; its CMake package names the qhull headers)
   libtomlplusplus-dev      # configs
   libcli11-dev             # command line

@@ -1,5 +1,5 @@
 // The update loop must not touch the heap once its workspaces exist (perf_notes.md: freed packing buffers
-// cost a page-fault storm). malloc calls are counted by
+// cost a page-fault storm); on oneDNN, only its small argument bookkeeping. malloc calls are counted by
 // testing/malloc_counter.h.
 
 #include <gtest/gtest.h>
@@ -30,6 +30,7 @@ void ExpectNoAllocation(AgentSettings settings) {
     agent->Update(batch, &penalty);
   }
   long calls = 0;
+  size_t largest = 0;
   {
     const testing::MallocCounter counter;
     for (int i = 0; i < 3; ++i) {
@@ -37,20 +38,39 @@ void ExpectNoAllocation(AgentSettings settings) {
       agent->Update(batch, &penalty);
     }
     calls = counter.calls();
+    largest = counter.largest();
   }
-  EXPECT_EQ(calls, 0) << settings.algorithm;
+  if (settings.matmul == "eigen") {
+    EXPECT_EQ(calls, 0) << settings.algorithm;
+  } else {
+    EXPECT_LE(largest, testing::kOneDnnBookkeepingBytes) << settings.algorithm << " on " << settings.matmul;
+  }
 }
 
-TEST(AllocationTest, DroqUpdateAndSamplingDoNotAllocateAfterWarmUp) {
+AgentSettings Droq(const std::string& matmul) {
   AgentSettings settings;
   settings.droq.common.utd = 4;
-  ExpectNoAllocation(settings);
+  settings.matmul = matmul;
+  return settings;
 }
 
-TEST(AllocationTest, CrossqUpdateAndSamplingDoNotAllocateAfterWarmUp) {
+AgentSettings Crossq(const std::string& matmul) {
   AgentSettings settings;
   settings.algorithm = "crossq";
-  ExpectNoAllocation(settings);
+  settings.matmul = matmul;
+  return settings;
+}
+
+TEST(AllocationTest, DroqUpdateAndSamplingDoNotAllocateAfterWarmUp) { ExpectNoAllocation(Droq("eigen")); }
+
+TEST(AllocationTest, CrossqUpdateAndSamplingDoNotAllocateAfterWarmUp) { ExpectNoAllocation(Crossq("eigen")); }
+
+TEST(AllocationTest, OnOneDnnOnlyItsBookkeepingIsAllocated) {
+  if (!MatmulKernelAvailable(MatmulKernel::kOneDnn)) GTEST_SKIP() << "this build has no oneDNN";
+  for (const std::string kernel : {"onednn", "onednn_bf16"}) {
+    ExpectNoAllocation(Droq(kernel));
+    ExpectNoAllocation(Crossq(kernel));
+  }
 }
 
 }  // namespace

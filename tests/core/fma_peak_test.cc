@@ -22,6 +22,20 @@ TEST(FmaPeakTest, MeasuresAPositiveRateWithThisBuildsVectorWidth) {
   EXPECT_GT(peak.gflops, 0.0);
 }
 
+// vdpbf16ps does twice an FMA's work per lane; without AVX512_BF16 there is no BF16 peak to quote.
+TEST(FmaPeakTest, Bf16PeakWhereTheBuildHasIt) {
+  const FmaPeak peak = MeasureBf16Peak(1, 0.02, 2);
+  EXPECT_EQ(peak.threads, 1);
+#if defined(__AVX512BF16__)
+  EXPECT_EQ(peak.vector_floats, 16);
+  EXPECT_GT(peak.gflops, 0.0);
+#else
+  EXPECT_EQ(peak.vector_floats, 0);
+  EXPECT_EQ(peak.gflops, 0.0);
+#endif
+  EXPECT_THROW(MeasureBf16Peak(0), std::invalid_argument);
+}
+
 TEST(FmaPeakTest, RefusesNoThreadsNoTimeOrNoRepetitions) {
   EXPECT_THROW(MeasureFmaPeak(0), std::invalid_argument);
   EXPECT_THROW(MeasureFmaPeak(1, 0.0), std::invalid_argument);

@@ -32,7 +32,8 @@ Config StandingConfig() {
 }
 
 PolicyEval Evaluate(const Config& config, uint64_t agent_seed = 3) {
-  const std::unique_ptr<Agent> agent = MakeAgent(kObservationDim, kActionDim, config.agent, agent_seed);
+  const std::unique_ptr<Agent> agent =
+      MakeAgent(ObservationDim(config.task.hold_heading), kActionDim, config.agent, agent_seed);
   return EvaluatePolicy(config, *agent, "test");
 }
 

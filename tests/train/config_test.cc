@@ -140,6 +140,7 @@ TEST(ConfigTest, ARunFolderWrittenBeforeAKeyKeepsTheOldMeaningAPresetGetsTheDefa
   EXPECT_EQ(old.limits.shrink_cooldown, 0);  // nor these
   EXPECT_EQ(old.limits.recovery_steps, 0);
   EXPECT_EQ(old.reward.lateral_weight, 0.0);
+  EXPECT_EQ(old.agent.matmul, "eigen");  // the products of every run before agent.matmul
   EXPECT_FALSE(LoadConfig(WriteFile("old_run_no_task.toml", std::string(kResolvedConfigHeader) + "\n"), {})
                    .task.hold_heading);
   // A file that says it keeps its value; a preset without the header gets the default.

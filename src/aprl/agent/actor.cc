@@ -10,7 +10,8 @@ Actor::Actor(int obs_dim, int action_dim, const ActorSpec& spec)
                        .hidden = spec.hidden,
                        .outputs = 2 * action_dim,
                        .batch_renorm = spec.batch_renorm,
-                       .renorm = spec.renorm},
+                       .renorm = spec.renorm,
+                       .matmul = spec.matmul},
                "actor"),
       adam_(network_.parameters(),
             AdamSettings{.learning_rate = spec.learning_rate, .beta1 = spec.adam_beta1}) {}

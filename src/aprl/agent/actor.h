@@ -18,6 +18,7 @@ struct ActorSpec {
   float adam_beta1 = 0.9f;
   bool batch_renorm = false;  // CrossQ's actor
   BatchRenormSettings renorm{};
+  MatmulKernel matmul = MatmulKernel::kEigen;
 };
 
 class Actor {

@@ -16,22 +16,26 @@ std::string Widths(const std::vector<int>& widths) {
   return s;
 }
 
-ActorSpec DroqActorSpec(const DroqSettings& s) {
+ActorSpec DroqActorSpec(const AgentSettings& settings) {
+  const DroqSettings& s = settings.droq;
   return ActorSpec{.hidden = s.common.actor_hidden,
                    .learning_rate = static_cast<float>(s.common.actor_lr),
-                   .adam_beta1 = static_cast<float>(s.common.adam_beta1)};
+                   .adam_beta1 = static_cast<float>(s.common.adam_beta1),
+                   .matmul = settings.network_matmul()};
 }
 
-ActorSpec CrossqActorSpec(const CrossqSettings& s) {
+ActorSpec CrossqActorSpec(const AgentSettings& settings) {
+  const CrossqSettings& s = settings.crossq;
   return ActorSpec{.hidden = s.common.actor_hidden,
                    .learning_rate = static_cast<float>(s.common.actor_lr),
                    .adam_beta1 = static_cast<float>(s.common.adam_beta1),
                    .batch_renorm = s.actor_batch_renorm,
-                   .renorm = RenormSettings(s)};
+                   .renorm = RenormSettings(s),
+                   .matmul = settings.network_matmul()};
 }
 
 ActorSpec ActorSpecFor(const AgentSettings& settings) {
-  return settings.algorithm == "crossq" ? CrossqActorSpec(settings.crossq) : DroqActorSpec(settings.droq);
+  return settings.algorithm == "crossq" ? CrossqActorSpec(settings) : DroqActorSpec(settings);
 }
 
 std::unique_ptr<Agent> MakeAgent(int obs_dim, int action_dim, const AgentSettings& settings, uint64_t seed) {

@@ -94,8 +94,8 @@ class Agent {
 std::string Widths(const std::vector<int>& widths);
 
 // The actor of each learner, and of the one agent.algorithm names (the real-time control thread's copy).
-ActorSpec DroqActorSpec(const DroqSettings& settings);
-ActorSpec CrossqActorSpec(const CrossqSettings& settings);
+ActorSpec DroqActorSpec(const AgentSettings& settings);
+ActorSpec CrossqActorSpec(const AgentSettings& settings);
 ActorSpec ActorSpecFor(const AgentSettings& settings);
 
 // The learner agent.algorithm names, freshly initialised from `seed`.

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "aprl/nn/matmul_kernel.h"
+
 namespace aprl {
 
 // What both learners have, each with its own values, so that switching agent.algorithm switches them all.
@@ -54,12 +56,16 @@ struct AgentSettings {
   double target_entropy = -12.0;                  // entropy the temperature steers towards
   int replay_capacity = 200000;                   // transitions kept; the oldest are overwritten beyond this
   int threads = 2;  // worker threads (the critics of the ensemble run in parallel)
+  std::string matmul = kDefaultMatmulKernel;  // the layers' products: eigen, onednn, onednn_bf16 (critics)
   DroqSettings droq;
   CrossqSettings crossq;
 
   // The settings of the learner that `algorithm` names.
   const LearnerSettings& learner() const { return algorithm == "crossq" ? crossq.common : droq.common; }
   LearnerSettings& learner() { return algorithm == "crossq" ? crossq.common : droq.common; }
+  // The product kernel of the critics, and that of the other networks (the same library in FP32).
+  MatmulKernel critic_matmul() const { return ParseMatmulKernel(matmul, "agent.matmul"); }
+  MatmulKernel network_matmul() const { return Fp32Of(critic_matmul()); }
 };
 
 // The learners agent.algorithm may name.

@@ -6,12 +6,14 @@
 namespace aprl {
 namespace {
 
-MlpSpec CriticSpec(int obs_dim, int action_dim, const DroqSettings& s) {
+MlpSpec CriticSpec(int obs_dim, int action_dim, const AgentSettings& settings) {
+  const DroqSettings& s = settings.droq;
   return MlpSpec{.inputs = obs_dim + action_dim,
                  .hidden = s.common.critic_hidden,
                  .outputs = 1,
                  .dropout = static_cast<float>(s.critic_dropout),
-                 .layer_norm = s.critic_layer_norm};
+                 .layer_norm = s.critic_layer_norm,
+                 .matmul = settings.critic_matmul()};
 }
 
 }  // namespace
@@ -30,7 +32,7 @@ CriticEnsemble::CriticEnsemble(int obs_dim, int action_dim, const AgentSettings&
       discount_(static_cast<float>(settings.discount)),
       tau_(static_cast<float>(settings.droq.tau)),
       grad_clip_(static_cast<float>(settings.droq.critic_grad_clip)) {
-  const MlpSpec spec = CriticSpec(obs_dim, action_dim, settings.droq);
+  const MlpSpec spec = CriticSpec(obs_dim, action_dim, settings);
   const AdamSettings adam{.learning_rate = static_cast<float>(settings.droq.common.critic_lr),
                           .beta1 = static_cast<float>(settings.droq.common.adam_beta1)};
   for (int k = 0; k < settings.num_critics; ++k) {

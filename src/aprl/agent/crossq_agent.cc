@@ -5,7 +5,7 @@
 namespace aprl {
 
 CrossqAgent::CrossqAgent(int obs_dim, int action_dim, const AgentSettings& settings, uint64_t seed)
-    : SacAgent(obs_dim, action_dim, settings, settings.crossq.common, CrossqActorSpec(settings.crossq), seed),
+    : SacAgent(obs_dim, action_dim, settings, settings.crossq.common, CrossqActorSpec(settings), seed),
       critics_(obs_dim, action_dim, settings) {
   Reinitialize();
 }

@@ -5,12 +5,13 @@
 namespace aprl {
 namespace {
 
-MlpSpec CriticSpec(int obs_dim, int action_dim, const CrossqSettings& s) {
+MlpSpec CriticSpec(int obs_dim, int action_dim, const AgentSettings& settings) {
   return MlpSpec{.inputs = obs_dim + action_dim,
-                 .hidden = s.common.critic_hidden,
+                 .hidden = settings.crossq.common.critic_hidden,
                  .outputs = 1,
                  .batch_renorm = true,
-                 .renorm = RenormSettings(s)};
+                 .renorm = RenormSettings(settings.crossq),
+                 .matmul = settings.critic_matmul()};
 }
 
 }  // namespace
@@ -30,7 +31,7 @@ CrossqCritics::CrossqCritics(int obs_dim, int action_dim, const AgentSettings& s
       action_dim_(action_dim),
       threads_(settings.threads),
       discount_(static_cast<float>(settings.discount)) {
-  const MlpSpec spec = CriticSpec(obs_dim, action_dim, settings.crossq);
+  const MlpSpec spec = CriticSpec(obs_dim, action_dim, settings);
   const AdamSettings adam{.learning_rate = static_cast<float>(settings.crossq.common.critic_lr),
                           .beta1 = static_cast<float>(settings.crossq.common.adam_beta1)};
   for (int k = 0; k < settings.num_critics; ++k) {

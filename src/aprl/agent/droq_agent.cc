@@ -7,7 +7,7 @@
 namespace aprl {
 
 DroqAgent::DroqAgent(int obs_dim, int action_dim, const AgentSettings& settings, uint64_t seed)
-    : SacAgent(obs_dim, action_dim, settings, settings.droq.common, DroqActorSpec(settings.droq), seed),
+    : SacAgent(obs_dim, action_dim, settings, settings.droq.common, DroqActorSpec(settings), seed),
       critics_(obs_dim, action_dim, settings, seed),
       next_samples_(settings.droq.common.utd),
       slice_workspaces_(settings.threads) {

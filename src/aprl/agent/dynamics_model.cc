@@ -6,7 +6,10 @@ DynamicsModel::DynamicsModel(int obs_dim, int action_dim, const AgentSettings& s
     : obs_dim_(obs_dim),
       action_dim_(action_dim),
       network_(
-          MlpSpec{.inputs = obs_dim + action_dim, .hidden = settings.dynamics_hidden, .outputs = obs_dim},
+          MlpSpec{.inputs = obs_dim + action_dim,
+                  .hidden = settings.dynamics_hidden,
+                  .outputs = obs_dim,
+                  .matmul = settings.network_matmul()},
           "dynamics"),
       adam_(network_.parameters(), AdamSettings{.learning_rate = static_cast<float>(settings.dynamics_lr)}) {}
 

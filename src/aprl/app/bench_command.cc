@@ -30,12 +30,18 @@ nlohmann::json ToJson(const TimingSummary& t) {
           {"min_ms", t.min_ms},       {"max_ms", t.max_ms}, {"samples", t.samples}};
 }
 
-// The FP32 FMA peak per thread count, measured in the same run as the learners.
-using Peaks = std::map<int, FmaPeak>;
+// The FP32 FMA peak per thread count, measured in the same run as the learners, and the BF16 one where the
+// critics' products are BF16 (agent.matmul = onednn_bf16).
+struct Peaks {
+  std::map<int, FmaPeak> fp32, bf16;
+};
 
-Peaks MeasurePeaks(const std::vector<int>& threads) {
+Peaks MeasurePeaks(const std::vector<int>& threads, bool bf16) {
   Peaks peaks;
-  for (int t : threads) peaks[t] = MeasureFmaPeak(t);
+  for (int t : threads) {
+    peaks.fp32[t] = MeasureFmaPeak(t);
+    if (bf16) peaks.bf16[t] = MeasureBf16Peak(t);
+  }
   return peaks;
 }
 
@@ -54,7 +60,9 @@ nlohmann::json LearnerJson(const LearnerBenchmark& r, const Peaks& peaks) {
   j["env_step_gflop"] = r.env_step_gflop;
   j["critic_update_gflop"] = r.critic_update_gflop;
   j["gflops_achieved"] = r.env_step_gflop / (best->env_step.median_ms * 1e-3);
-  j["fp32_peak_fraction"] = j["gflops_achieved"].get<double>() / peaks.at(r.best_threads).gflops;
+  j["fp32_peak_fraction"] = j["gflops_achieved"].get<double>() / peaks.fp32.at(r.best_threads).gflops;
+  if (!peaks.bf16.empty() && peaks.bf16.at(r.best_threads).gflops > 0)
+    j["bf16_peak_fraction"] = j["gflops_achieved"].get<double>() / peaks.bf16.at(r.best_threads).gflops;
   if (r.torch_env_step) {
     j["torch_env_step_ms_median"] = r.torch_env_step->median_ms;
     j["torch_critic_update_ms_median"] = r.torch_critic_update->median_ms;
@@ -69,21 +77,37 @@ nlohmann::json LearnerJson(const LearnerBenchmark& r, const Peaks& peaks) {
   return j;
 }
 
-nlohmann::json ResultJson(const UpdateBenchmarkResult& result, const Peaks& peaks) {
-  nlohmann::json learners = nlohmann::json::array();
-  for (const LearnerBenchmark& r : result.learners) learners.push_back(LearnerJson(r, peaks));
+nlohmann::json PeakJson(const std::map<int, FmaPeak>& peaks) {
   nlohmann::json peak;
   for (const auto& [threads, p] : peaks) peak[std::to_string(threads)] = p.gflops;
-  return {{"learners", learners},
-          {"fp32_peak_gflops", peak},
-          {"fp32_vector_floats", peaks.begin()->second.vector_floats}};
+  return peak;
 }
 
-void PrintPeaks(const Peaks& peaks) {
-  std::printf("FP32 FMA peak of this machine now (%d floats per FMA):", peaks.begin()->second.vector_floats);
+nlohmann::json ResultJson(const UpdateBenchmarkResult& result, const Peaks& peaks,
+                          const std::string& matmul) {
+  nlohmann::json learners = nlohmann::json::array();
+  for (const LearnerBenchmark& r : result.learners) learners.push_back(LearnerJson(r, peaks));
+  nlohmann::json j = {{"learners", learners},
+                      {"matmul", matmul},
+                      {"fp32_peak_gflops", PeakJson(peaks.fp32)},
+                      {"fp32_vector_floats", peaks.fp32.begin()->second.vector_floats}};
+  if (!peaks.bf16.empty()) j["bf16_peak_gflops"] = PeakJson(peaks.bf16);
+  return j;
+}
+
+void PrintPeak(const char* what, const std::map<int, FmaPeak>& peaks) {
+  std::printf("%s peak of this machine now (%d floats per instruction):", what,
+              peaks.begin()->second.vector_floats);
   for (const auto& [threads, p] : peaks)
     std::printf(" %.1f GFLOP/s at %d thread%s", p.gflops, threads, threads == 1 ? "" : "s");
-  std::printf("\n\n");
+  std::printf("\n");
+}
+
+void PrintPeaks(const Peaks& peaks, const std::string& matmul) {
+  std::printf("matrix products: %s\n", matmul.c_str());
+  PrintPeak("FP32 FMA", peaks.fp32);
+  if (!peaks.bf16.empty()) PrintPeak("BF16 dot-product (vdpbf16ps)", peaks.bf16);
+  std::printf("\n");
 }
 
 void PrintRow(const std::string& label, const TimingSummary& step, const TimingSummary& critic) {
@@ -100,14 +124,17 @@ void PrintLearner(const LearnerBenchmark& r, const Peaks& peaks) {
              t.critic_update);
   }
   if (r.torch_env_step) {
-    PrintRow("PyTorch " + r.torch_version + ", " + std::to_string(r.torch_threads) + " thr", *r.torch_env_step,
-             *r.torch_critic_update);
+    PrintRow("PyTorch " + r.torch_version + ", " + std::to_string(r.torch_threads) + " thr",
+             *r.torch_env_step, *r.torch_critic_update);
   } else if (!r.torch_error.empty()) {
     std::printf("PyTorch twin: %s\n", r.torch_error.c_str());
   }
   const nlohmann::json j = LearnerJson(r, peaks);
-  std::printf("best: %d threads, %.1f GFLOP/s (%.0f %% of the FP32 peak)", r.best_threads,
+  std::printf("best: %d threads, %.1f GFLOP/s (%.0f %% of the FP32 peak", r.best_threads,
               j["gflops_achieved"].get<double>(), 100 * j["fp32_peak_fraction"].get<double>());
+  if (j.contains("bf16_peak_fraction"))
+    std::printf(", %.0f %% of the BF16 peak", 100 * j["bf16_peak_fraction"].get<double>());
+  std::printf(")");
   if (r.torch_env_step) std::printf(", %.1fx faster than PyTorch", j["speedup_vs_torch"].get<double>());
   std::printf("\n");
 }
@@ -134,14 +161,15 @@ void AddBenchCommand(CLI::App& app) {
     settings.torch = !options->no_torch;
     settings.torch_folder = ResolveDataPath("bench/compare");
     if (!options->algorithms.empty()) settings.algorithms = options->algorithms;
-    const Peaks peaks = MeasurePeaks(settings.threads);
-    const UpdateBenchmarkResult result =
-        RunUpdateBenchmark(config.agent, settings, [](const std::string& line) { std::cerr << line << "\n"; });
+    const Peaks peaks =
+        MeasurePeaks(settings.threads, config.agent.critic_matmul() == MatmulKernel::kOneDnnBf16);
+    const UpdateBenchmarkResult result = RunUpdateBenchmark(
+        config.agent, settings, [](const std::string& line) { std::cerr << line << "\n"; });
     if (options->json) {
-      std::cout << ResultJson(result, peaks).dump(2) << "\n";
+      std::cout << ResultJson(result, peaks, config.agent.matmul).dump(2) << "\n";
       return;
     }
-    PrintPeaks(peaks);
+    PrintPeaks(peaks, config.agent.matmul);
     for (size_t i = 0; i < result.learners.size(); ++i) {
       if (i > 0) std::printf("\n");
       PrintLearner(result.learners[i], peaks);

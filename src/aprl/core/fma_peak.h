@@ -13,5 +13,8 @@ struct FmaPeak {
 // Runs independent FMA chains on `threads` threads for about `seconds` in all, `repetitions` times, and
 // returns the fastest repetition's rate (2 FLOP per lane per FMA).
 FmaPeak MeasureFmaPeak(int threads, double seconds = 0.2, int repetitions = 5);
+// The same with AVX-512 BF16 dot products (vdpbf16ps: 2 BF16 products per FP32 lane, FP32 accumulation,
+// 4 FLOP per lane), the peak of the onednn_bf16 kernel; gflops 0 in a build without AVX512_BF16.
+FmaPeak MeasureBf16Peak(int threads, double seconds = 0.2, int repetitions = 5);
 
 }  // namespace aprl

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "aprl/nn/matmul_kernel.h"
 #include "aprl/nn/parameter.h"
 
 namespace aprl {
@@ -12,7 +13,8 @@ using ConstMatrixRef = Eigen::Ref<const Eigen::MatrixXf>;
 
 class Linear {
  public:
-  Linear(int inputs, int outputs, const std::string& name);
+  // `matmul` picks the library of the three products (the bias sum stays Eigen's).
+  Linear(int inputs, int outputs, const std::string& name, MatmulKernel matmul = MatmulKernel::kEigen);
 
   // y = W x + b for every column of x (y is resized to outputs × columns).
   void Forward(const ConstMatrixRef& x, Eigen::MatrixXf& y) const;
@@ -21,13 +23,18 @@ class Linear {
   // dx = W[:, first:first+count]ᵀ dy, the gradient for input rows [first, first + count).
   void InputGradient(const ConstMatrixRef& dy, Eigen::MatrixXf& dx, int first, int count) const;
   // Gradient for all input rows.
-  void InputGradient(const ConstMatrixRef& dy, Eigen::MatrixXf& dx) const { InputGradient(dy, dx, 0, inputs()); }
+  void InputGradient(const ConstMatrixRef& dy, Eigen::MatrixXf& dx) const {
+    InputGradient(dy, dx, 0, inputs());
+  }
 
   int inputs() const { return static_cast<int>(weight.value.cols()); }
   int outputs() const { return static_cast<int>(weight.value.rows()); }
 
   Parameter weight;  // outputs × inputs
   Parameter bias;    // outputs × 1
+
+ private:
+  MatmulKernel matmul_;
 };
 
 }  // namespace aprl

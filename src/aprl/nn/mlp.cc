@@ -16,13 +16,13 @@ Mlp::Mlp(const MlpSpec& spec, const std::string& name) : spec_(spec) {
   renorms_.reserve(spec.batch_renorm ? blocks + 1 : 0);
   if (spec.batch_renorm) renorms_.emplace_back(spec.inputs, name + ".input_renorm", spec.renorm);
   for (size_t i = 0; i < blocks; ++i) {
-    linears_.emplace_back(width, spec.hidden[i], name + "." + std::to_string(i));
+    linears_.emplace_back(width, spec.hidden[i], name + "." + std::to_string(i), spec.matmul);
     if (spec.layer_norm) norms_.emplace_back(spec.hidden[i], name + "." + std::to_string(i) + ".norm");
     if (spec.batch_renorm)
       renorms_.emplace_back(spec.hidden[i], name + "." + std::to_string(i) + ".renorm", spec.renorm);
     width = spec.hidden[i];
   }
-  linears_.emplace_back(width, spec.outputs, name + "." + std::to_string(blocks));
+  linears_.emplace_back(width, spec.outputs, name + "." + std::to_string(blocks), spec.matmul);
   if (spec.dropout > 0) dropout_ = std::make_unique<Dropout>(spec.dropout);
   // In the order of the computation, so a user rebuilding the network reads the files in order.
   auto add_renorm = [this](size_t k) {

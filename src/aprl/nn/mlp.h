@@ -23,6 +23,7 @@ struct MlpSpec {
   bool layer_norm = false;    // LayerNorm in every hidden block
   bool batch_renorm = false;  // BatchRenorm on the input and after every hidden ReLU
   BatchRenormSettings renorm{};
+  MatmulKernel matmul = MatmulKernel::kEigen;  // of every Linear
 };
 
 // Which statistics a forward pass normalises with (networks with batch renormalisation only).

@@ -96,6 +96,8 @@ void AddAgentKeys(ConfigSchema& s, AgentSettings& c) {
   s.AddDouble("agent.target_entropy", &c.target_entropy, -1000.0, 1000.0, "target policy entropy");
   s.AddInt("agent.replay_capacity", &c.replay_capacity, 1, 100000000, "replay buffer capacity, transitions");
   s.AddInt("agent.threads", &c.threads, 1, 256, "worker threads of the learner");
+  s.AddString("agent.matmul", &c.matmul, kMatmulKernelNames,
+              "matrix products: eigen, onednn (FP32), onednn_bf16 (the critics' operands in BF16)");
 }
 
 // The keys both learners have, each in its own section.
@@ -321,7 +323,8 @@ void UpgradeLearnerKeys(toml::table& document) {
 const std::vector<std::pair<std::string, std::string>> kOldMeanings = {{"task.hold_heading", "false"},
                                                                        {"limits.shrink_cooldown", "0"},
                                                                        {"limits.recovery_steps", "0"},
-                                                                       {"reward.lateral_weight", "0.0"}};
+                                                                       {"reward.lateral_weight", "0.0"},
+                                                                       {"agent.matmul", "'eigen'"}};
 
 void KeepOldMeanings(toml::table& document) {
   for (const auto& [key, value] : kOldMeanings) {
@@ -434,6 +437,7 @@ void ValidateConfig(const Config& config) {
                      ": the safety critic trains on the agent's batch, one slice per update; lower it");
   }
   ValidateLimits(config);
+  config.agent.critic_matmul();  // a oneDNN kernel in a build without oneDNN is refused here, before any file
   if (config.eval.max_seconds < config.eval.seconds) {
     throw InputError("eval.max_seconds = " + std::to_string(config.eval.max_seconds) +
                      " is below eval.seconds = " + std::to_string(config.eval.seconds) +
