@@ -63,12 +63,22 @@ void ExpectSwingUp(AgentSettings s) {
   EXPECT_GT(after, -400.0);
 }
 
-TEST(LearningTest, DroqSwingsUpThePendulum) {
+AgentSettings SmallDroq() {
   AgentSettings s;
   s.droq.common.utd = 2;
   s.droq.common.batch_size = 128;
   s.droq.common.actor_hidden = s.droq.common.critic_hidden = {64, 64};
   s.droq.common.actor_lr = s.droq.common.critic_lr = s.droq.common.temperature_lr = 1e-3;
+  return s;
+}
+
+TEST(LearningTest, DroqSwingsUpThePendulum) { ExpectSwingUp(SmallDroq()); }
+
+// The same with the critics' products in BF16 (issue 18's learning check, besides the Go1 runs).
+TEST(LearningTest, DroqSwingsUpThePendulumWithBf16Critics) {
+  if (!MatmulKernelAvailable(MatmulKernel::kOneDnnBf16)) GTEST_SKIP() << "this build has no oneDNN";
+  AgentSettings s = SmallDroq();
+  s.matmul = "onednn_bf16";
   ExpectSwingUp(s);
 }
 

@@ -11,6 +11,7 @@
 #include "aprl/nn/init.h"
 #include "aprl/nn/linear.h"
 #include "aprl/nn/matmul_kernel.h"
+#include "aprl/nn/mlp.h"
 #include "testing/gradient_check.h"
 
 namespace aprl {
@@ -124,6 +125,37 @@ TEST(OneDnnLinearTest, MatchesTheEigenLayer) {
   onednn.InputGradient(dy, dx_onednn, 7, 3);
   ASSERT_EQ(dx_onednn.rows(), 3);
   EXPECT_LT(RelativeError(dx_onednn, dx_eigen), 1e-6);
+}
+
+// The tolerance of the BF16 kernel, stated: a DroQ critic (73 → 256 → 256 → 1, LayerNorm, batch 256) with
+// BF16 products gives Q-values within 1 % (relative, Frobenius) of the FP32 one with the same weights, whose
+// products match Eigen's (above) and so PyTorch's. The parameter gradients, through the ReLUs whose sign the
+// rounding flips near 0 and LayerNorm's cancelling sums, differ more: within 10 %, still pointing the same
+// way (cosine above 0.995), which Adam's minibatch noise dwarfs.
+TEST(OneDnnLinearTest, Bf16CriticStaysCloseToFp32) {
+  SKIP_WITHOUT_ONEDNN();
+  MlpSpec spec{.inputs = 73, .hidden = {256, 256}, .outputs = 1, .layer_norm = true};
+  Mlp fp32(spec, "critic");
+  spec.matmul = MatmulKernel::kOneDnnBf16;
+  Mlp bf16(spec, "critic");
+  Rng rng(12);
+  fp32.InitOrthogonal(1.0f, rng);
+  for (size_t i = 0; i < fp32.parameters().size(); ++i) bf16.parameters()[i]->value = fp32.parameters()[i]->value;
+  const Eigen::MatrixXf x = RandomMatrix(73, 256, 13), d_output = RandomMatrix(1, 256, 14);
+  MlpWorkspace ws32, ws16;
+  fp32.Forward(x, ws32, nullptr);
+  bf16.Forward(x, ws16, nullptr);
+  const double q_error = RelativeError(ws16.output, ws32.output);
+  EXPECT_GT(q_error, 1e-5);  // the products did run in BF16
+  EXPECT_LT(q_error, 1e-2);
+  fp32.Backward(x, d_output, ws32, true);
+  bf16.Backward(x, d_output, ws16, true);
+  for (size_t i = 0; i < fp32.parameters().size(); ++i) {
+    const Eigen::MatrixXf &g16 = bf16.parameters()[i]->grad, &g32 = fp32.parameters()[i]->grad;
+    const double cosine = (g16.array() * g32.array()).sum() / (g16.norm() * g32.norm());
+    EXPECT_LT(RelativeError(g16, g32), 0.1) << fp32.parameters()[i]->name;
+    EXPECT_GT(cosine, 0.995) << fp32.parameters()[i]->name;
+  }
 }
 
 TEST(MatmulKernelTest, NamesAndRefusals) {
