@@ -140,7 +140,8 @@ TEST(OneDnnLinearTest, Bf16CriticStaysCloseToFp32) {
   Mlp bf16(spec, "critic");
   Rng rng(12);
   fp32.InitOrthogonal(1.0f, rng);
-  for (size_t i = 0; i < fp32.parameters().size(); ++i) bf16.parameters()[i]->value = fp32.parameters()[i]->value;
+  for (size_t i = 0; i < fp32.parameters().size(); ++i)
+    bf16.parameters()[i]->value = fp32.parameters()[i]->value;
   const Eigen::MatrixXf x = RandomMatrix(73, 256, 13), d_output = RandomMatrix(1, 256, 14);
   MlpWorkspace ws32, ws16;
   fp32.Forward(x, ws32, nullptr);
