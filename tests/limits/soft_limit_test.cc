@@ -221,7 +221,7 @@ TEST(SoftLimitTest, SaveAndRestoreContinueIdentically) {
 TEST(SoftLimitTest, RestoreRefusesOtherLayouts) {
   SoftLimit limit(Small());
   std::vector<double> state = limit.SaveState();
-  EXPECT_EQ(state[0], 3.0);  // layout version first
+  EXPECT_EQ(state[0], 4.0);  // layout version first
   state[0] = 99;
   EXPECT_THROW(limit.RestoreState(state), InputError);
   state = limit.SaveState();
@@ -237,7 +237,7 @@ TEST(SoftLimitTest, ACheckpointOfLayoutOneStillLoadsWithoutSurpriseStatistics) {
   EXPECT_EQ(limit.counter(), 3);
   EXPECT_EQ(limit.growth_start(), 0.25);
   EXPECT_EQ(limit.shrinks(), 4);
-  EXPECT_EQ(limit.SaveState(), (std::vector<double>{3, 3, 0.25, 0, 0, 4, 1, 0, 0, 0, 0, 0}));
+  EXPECT_EQ(limit.SaveState(), (std::vector<double>{4, 3, 0.25, 0, 0, 4, 1, 0, 0, 0, 0, 0, 0}));
   EXPECT_THROW(limit.RestoreState({1, 3, 0.25, 0, 0, 4, 1, 0, 0, 0}), InputError);  // layout 1 has 7 values
 }
 
@@ -245,9 +245,49 @@ TEST(SoftLimitTest, ACheckpointOfLayoutTwoLoadsWithTheScheduleAtItsStart) {
   SoftLimit limit(Small());
   // Layout 2: the surprise statistics, but no schedule step j or dip (before recovery_steps).
   limit.RestoreState({2, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7});
-  EXPECT_EQ(limit.SaveState(), (std::vector<double>{3, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 0}));
+  EXPECT_EQ(limit.SaveState(), (std::vector<double>{4, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 0, 0}));
   EXPECT_THROW(limit.RestoreState({2, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 0}), InputError);
-  EXPECT_THROW(limit.RestoreState({3, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 1.5}), InputError);  // dip > 1
+  EXPECT_THROW(limit.RestoreState({4, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 1.5, 0}), InputError);  // dip > 1
+}
+
+TEST(SoftLimitTest, ACheckpointOfLayoutThreeLoadsWithoutARecentSurpriseLevel) {
+  SoftLimit limit(Small());
+  // Layout 3: j and the dip, but not the recent level of level_shift.
+  limit.RestoreState({3, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 9, 0.1});
+  EXPECT_EQ(limit.SaveState(), (std::vector<double>{4, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 9, 0.1, 0}));
+  EXPECT_THROW(limit.RestoreState({3, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 9, 0.1, 0}), InputError);
+}
+
+// level_shift 1.5: a doubled surprise level shrinks A once, however long it lasts; a single surprising step
+// below Δ_M and a falling level do not.
+TEST(SoftLimitTest, ALevelShiftShrinksOnceWhereSingleStepsStayBelowTheThreshold) {
+  LimitsSettings s = Small();
+  s.shrink_threshold = 100.0;  // the single-step rule never fires here
+  s.level_shift = 1.5;
+  s.threshold_halflife = 50;
+  s.level_halflife = 5;
+  SoftLimit limit(s);
+  auto shrinks_over = [&](int steps, auto surprise) {
+    const int64_t before = limit.shrinks();
+    for (int step = 0; step < steps; ++step) limit.Observe(surprise(step), false, 1);
+    return limit.shrinks() - before;
+  };
+  // The long-run level first needs 50 counted steps: a doubling before that is not judged.
+  EXPECT_EQ(shrinks_over(20, [](int) { return 0.1; }), 0);
+  EXPECT_EQ(shrinks_over(20, [](int) { return 0.2; }), 0);
+  EXPECT_EQ(shrinks_over(200, [](int step) { return step % 2 ? 0.08 : 0.125; }), 0);  // steady, noisy
+  EXPECT_EQ(shrinks_over(200, [](int step) { return step == 7 ? 0.9 : 0.1; }), 0);     // one outlier
+  EXPECT_EQ(shrinks_over(300, [](int) { return 0.2; }), 1);                             // the shift
+  EXPECT_EQ(shrinks_over(300, [](int) { return 0.1; }), 0);                             // back down
+  // The recent level is part of the state: a restored copy decides as the original does.
+  SoftLimit copy(s);
+  copy.RestoreState(limit.SaveState());
+  for (int step = 0; step < 100; ++step) {
+    const double surprise = step < 50 ? 0.1 : 0.25;
+    EXPECT_EQ(copy.Observe(surprise, false, 1).shrunk, limit.Observe(surprise, false, 1).shrunk) << step;
+  }
+  EXPECT_EQ(copy.shrinks(), limit.shrinks());
+  EXPECT_GT(limit.shrinks(), 1);  // 0.25 after 0.1: a new shift
 }
 
 // R = 2: after a shrink A climbs back to the schedule 0.2 → 0.6 (N = 4) in two steps, where Algorithm 1
@@ -356,6 +396,9 @@ TEST(SoftLimitTest, RejectsSettingsOutOfRange) {
   EXPECT_THROW(SoftLimit{s}, std::invalid_argument);
   s = Small();
   s.error_signal = "latest";
+  EXPECT_THROW(SoftLimit{s}, std::invalid_argument);
+  s = Small();
+  s.level_shift = 1.0;  // a level never exceeds itself × 1: 0 or above 1
   EXPECT_THROW(SoftLimit{s}, std::invalid_argument);
 }
 

@@ -55,6 +55,13 @@ struct LimitsSettings {
   // steps), once threshold_halflife steps have counted (Δ_M alone before). 0 = the fixed Δ_M of the paper.
   double threshold_z = 0.0;
   int threshold_halflife = 2000;
+  // A shift of the surprise's level rather than one surprising step ("newest" signal): with level_shift > 1,
+  // A shrinks when the recent geometric mean of the surprise (exponential moving, half-life level_halflife
+  // steps) reaches level_shift × its long-run one (half-life threshold_halflife, once that many steps have
+  // counted); the long-run level then takes the recent one, so that one shift shrinks once. Measured
+  // (issue 16): a frozen thigh doubles the surprise's median while its p99 stays far below Δ_M. 0 = off.
+  double level_shift = 0.0;
+  int level_halflife = 100;
   // Environment steps of training (after train.start_training) before a surprise may shrink the limit: the
   // dynamics model's error only measures familiarity once it has learned the robot (measured here: the
   // error falls from ~25 to ~0.5 in its first ~1000 updates). The released code's ema_at_falls ignores it.

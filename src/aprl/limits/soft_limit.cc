@@ -11,11 +11,12 @@ namespace aprl {
 namespace {
 
 // Bumped whenever SaveState's layout changes, so an old checkpoint is refused instead of misread.
-constexpr double kStateLayoutVersion = 3;
-constexpr size_t kStateSize = 12;
-// Older layouts still load: 2 (before recovery_steps) lacks the last two values (j and the dip start at 0,
-// which only recovery_steps reads, and a folder of that age runs without it); 1 (before threshold_z) also
-// lacks the three surprise statistics before them.
+constexpr double kStateLayoutVersion = 4;
+constexpr size_t kStateSize = 13;
+// Older layouts still load: 3 (before level_shift) lacks the recent surprise level; 2 (before
+// recovery_steps) also lacks j and the dip (they start at 0, which only recovery_steps reads, and a folder
+// of that age runs without it); 1 (before threshold_z) also lacks the three surprise statistics before them.
+constexpr size_t kStateSizeV3 = 12;
 constexpr size_t kStateSizeV2 = 10;
 constexpr size_t kStateSizeV1 = 7;
 constexpr double kEmaFactor = 0.5;  // weight of the newest error in the released code's EMA
@@ -43,6 +44,8 @@ SoftLimit::SoftLimit(const LimitsSettings& settings) : settings_(settings), grow
   Require(settings.recovery_steps >= 0, "recovery_steps must be at least 0");
   Require(settings.threshold_z >= 0, "threshold_z must be at least 0");
   Require(settings.threshold_halflife >= 1, "threshold_halflife must be at least 1");
+  Require(settings.level_shift == 0 || settings.level_shift > 1, "level_shift must be 0 (off) or above 1");
+  Require(settings.level_halflife >= 1, "level_halflife must be at least 1");
   Require(settings.min_restart >= 0 && settings.min_restart <= settings.start,
           "min_restart must be in [0, start]");
   Require(settings.error_signal == "newest" || settings.error_signal == "ema_at_falls",
@@ -73,17 +76,29 @@ double SoftLimit::Threshold() const {
 
 void SoftLimit::AddSurprise(double dynamics_error) {
   // 0 is "does not count yet" (SurpriseSignal); NaN (a diverged model) carries nothing either.
-  if (settings_.threshold_z <= 0 || !(dynamics_error > 0) || !std::isfinite(dynamics_error)) return;
+  if ((settings_.threshold_z <= 0 && settings_.level_shift <= 0) || !(dynamics_error > 0) ||
+      !std::isfinite(dynamics_error))
+    return;
   const double weight = 1.0 - std::exp2(-1.0 / settings_.threshold_halflife);
+  const double recent_weight = 1.0 - std::exp2(-1.0 / settings_.level_halflife);
   const double x = std::log(dynamics_error);
   if (log_count_ == 0) {
-    log_mean_ = x;
+    log_mean_ = recent_level_ = x;
   } else {
     const double d = x - log_mean_;
     log_mean_ += weight * d;
     log_variance_ = (1.0 - weight) * (log_variance_ + weight * d * d);
+    recent_level_ += recent_weight * (x - recent_level_);
   }
   ++log_count_;
+}
+
+bool SoftLimit::LevelShifted() {
+  if (settings_.level_shift <= 0 || log_count_ < settings_.threshold_halflife ||
+      recent_level_ - log_mean_ < std::log(settings_.level_shift))
+    return false;
+  log_mean_ = recent_level_;  // the new level is the dynamics now: one shift, one shrink
+  return true;
 }
 
 void SoftLimit::Shrink(double current) {
@@ -106,10 +121,11 @@ SoftLimitEvent SoftLimit::Observe(double dynamics_error, bool fell, int updates_
     if (settings_.error_signal == "newest") {
       // ≥ as in line 10; a NaN error (a diverged model) compares false and does not shrink. The step is
       // judged against the distribution before it, then joins it.
-      const bool surprised = dynamics_error >= event.threshold && counter_ > settings_.shrink_cooldown &&
-                             (settings_.shrink_at_falls || !fell);
+      const bool may_shrink = counter_ > settings_.shrink_cooldown;
+      const bool surprised =
+          dynamics_error >= event.threshold && may_shrink && (settings_.shrink_at_falls || !fell);
       AddSurprise(dynamics_error);
-      if (surprised) {
+      if ((may_shrink && LevelShifted()) || surprised) {
         Shrink(event.soft_limit);
         event.shrunk = true;
       }
@@ -147,13 +163,17 @@ std::vector<double> SoftLimit::SaveState() const {
           log_variance_,
           static_cast<double>(log_count_),
           static_cast<double>(schedule_steps_),
-          dip_};
+          dip_,
+          recent_level_};
 }
 
 void SoftLimit::RestoreState(const std::vector<double>& state) {
   const double version = state.empty() ? 0 : state[0];
-  const size_t expected = version == 1 ? kStateSizeV1 : version == 2 ? kStateSizeV2 : kStateSize;
-  if (state.empty() || (version != 1 && version != 2 && version != kStateLayoutVersion)) {
+  const size_t expected = version == 1   ? kStateSizeV1
+                          : version == 2 ? kStateSizeV2
+                          : version == 3 ? kStateSizeV3
+                                         : kStateSize;
+  if (state.empty() || (version != 1 && version != 2 && version != 3 && version != kStateLayoutVersion)) {
     throw InputError("soft limit state has layout version " +
                      (state.empty() ? std::string("(none)") : std::to_string(state[0])) + ", expected " +
                      std::to_string(static_cast<int>(kStateLayoutVersion)) +
@@ -181,6 +201,7 @@ void SoftLimit::RestoreState(const std::vector<double>& state) {
   log_count_ = static_cast<int64_t>(at(9));
   schedule_steps_ = static_cast<int64_t>(at(10));
   dip_ = at(11);
+  recent_level_ = at(12);
 }
 
 }  // namespace aprl

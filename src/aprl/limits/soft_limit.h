@@ -25,7 +25,8 @@ struct SoftLimitEvent {
 //   2. α ← clip(i / N, 0, 1)                       (line 7)
 //   3. A_curr ← α·A_end + (1 − α)·A_i              (line 8)   → event.soft_limit
 //   4. if adaptive and Δ ≥ Δ_M (and i > shrink_cooldown, 0 by default):   (lines 9-10)
-//      (Δ_M: max(Δ_M, exp(μ + z·σ)) with threshold_z > 0; a fall's step skipped with shrink_at_falls false)
+//      (Δ_M: max(Δ_M, exp(μ + z·σ)) with threshold_z > 0; a fall's step skipped with shrink_at_falls false;
+//      with level_shift > 1 also when the recent surprise level reaches level_shift × the long-run one)
 //        i ← 0, A_i ← shrink_factor·A_curr (A_start with restart_from_start), shrinks += 1   (line 11)
 //        (A_i is floored at min_restart, 0 by default, so the default is line 11 as written)
 //   5. if ∇_M > 0 and i·rr > ∇_M:                  (lines 19-20)
@@ -77,6 +78,9 @@ class SoftLimit {
   // The Δ a surprise is compared with now (threshold_z), and the running log-surprise statistics' update.
   double Threshold() const;
   void AddSurprise(double dynamics_error);
+  // Whether the recent surprise level has reached level_shift × the long-run one (level_shift); if so the
+  // long-run level takes the recent one.
+  bool LevelShifted();
   // Restarts growth after a surprise (line 11).
   void Shrink(double current);
 
@@ -91,6 +95,7 @@ class SoftLimit {
   // Running mean and variance of log-surprise for threshold_z, and how many steps they hold.
   double log_mean_ = 0, log_variance_ = 0;
   int64_t log_count_ = 0;
+  double recent_level_ = 0;  // recent mean of the log-surprise (level_shift)
 };
 
 }  // namespace aprl

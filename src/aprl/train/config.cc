@@ -163,6 +163,10 @@ void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
               "shrink at max(Δ_M, exp(μ + z·σ)) of the running log-surprise; 0 = the fixed Δ_M");
   s.AddInt("limits.threshold_halflife", &c.threshold_halflife, 1, std::numeric_limits<int>::max(),
            "steps: half-life of the running log-surprise statistics of threshold_z");
+  s.AddDouble("limits.level_shift", &c.level_shift, 0.0, 1000.0,
+              "shrink when the recent surprise level reaches this × its long-run level (above 1); 0 = off");
+  s.AddInt("limits.level_halflife", &c.level_halflife, 1, std::numeric_limits<int>::max(),
+           "steps: half-life of the recent surprise level of level_shift");
   s.AddInt("limits.surprise_start", &c.surprise_start, 0, std::numeric_limits<int>::max(),
            "training steps before a surprise may shrink the limit");
   s.AddInt("limits.reset_interval", &c.reset_interval, 0, std::numeric_limits<int>::max(),
