@@ -67,9 +67,11 @@ TEST(AllocationTest, CrossqUpdateAndSamplingDoNotAllocateAfterWarmUp) { ExpectNo
 
 TEST(AllocationTest, OnOneDnnOnlyItsBookkeepingIsAllocated) {
   if (!MatmulKernelAvailable(MatmulKernel::kOneDnn)) GTEST_SKIP() << "this build has no oneDNN";
-  for (const std::string kernel : {"onednn", "onednn_bf16"}) {
-    ExpectNoAllocation(Droq(kernel));
-    ExpectNoAllocation(Crossq(kernel));
+  for (const MatmulKernel kernel : {MatmulKernel::kOneDnn, MatmulKernel::kOneDnnBf16}) {
+    if (!MatmulKernelAvailable(kernel)) continue;  // BF16 needs AVX512_BF16
+    const std::string& name = kMatmulKernelNames[static_cast<size_t>(kernel)];
+    ExpectNoAllocation(Droq(name));
+    ExpectNoAllocation(Crossq(name));
   }
 }
 

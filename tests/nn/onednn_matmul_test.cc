@@ -21,6 +21,8 @@ using testing::RandomMatrix;
 
 #define SKIP_WITHOUT_ONEDNN() \
   if (!MatmulKernelAvailable(MatmulKernel::kOneDnn)) GTEST_SKIP() << "this build has no oneDNN"
+#define SKIP_WITHOUT_BF16() \
+  if (!MatmulKernelAvailable(MatmulKernel::kOneDnnBf16)) GTEST_SKIP() << "no oneDNN, or no AVX512_BF16 here"
 
 double RelativeError(const Eigen::MatrixXf& c, const Eigen::MatrixXf& reference) {
   return (c - reference).norm() / reference.norm();
@@ -57,10 +59,11 @@ TEST_P(OneDnnProductTest, MatchesEigenInFp32AndBf16) {
   };
   Eigen::MatrixXf fp32, bf16;
   OneDnnMultiply(a, c.trans_a, b, c.trans_b, c.bias ? bias.data() : nullptr, false, fp32);
-  OneDnnMultiply(a, c.trans_a, b, c.trans_b, c.bias ? bias.data() : nullptr, true, bf16);
   ASSERT_EQ(fp32.rows(), m);
   ASSERT_EQ(fp32.cols(), n);
   EXPECT_LT(RelativeError(fp32, reference(a, b)), 1e-6);
+  SKIP_WITHOUT_BF16();
+  OneDnnMultiply(a, c.trans_a, b, c.trans_b, c.bias ? bias.data() : nullptr, true, bf16);
   // BF16: the product of the rounded operands, accumulated in FP32; about 3e-3 from the FP32 product.
   const Eigen::MatrixXf a16 = a.unaryExpr(&RoundToBf16), b16 = b.unaryExpr(&RoundToBf16);
   EXPECT_LT(RelativeError(bf16, reference(a16, b16)), 1e-6);
@@ -133,7 +136,7 @@ TEST(OneDnnLinearTest, MatchesTheEigenLayer) {
 // rounding flips near 0 and LayerNorm's cancelling sums, differ more: within 10 %, still pointing the same
 // way (cosine above 0.995), which Adam's minibatch noise dwarfs.
 TEST(OneDnnLinearTest, Bf16CriticStaysCloseToFp32) {
-  SKIP_WITHOUT_ONEDNN();
+  SKIP_WITHOUT_BF16();
   MlpSpec spec{.inputs = 73, .hidden = {256, 256}, .outputs = 1, .layer_norm = true};
   Mlp fp32(spec, "critic");
   spec.matmul = MatmulKernel::kOneDnnBf16;
@@ -169,9 +172,12 @@ TEST(MatmulKernelTest, NamesAndRefusals) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("agent.matmul = \"mkl\""), std::string::npos) << e.what();
   }
-  if (MatmulKernelAvailable(MatmulKernel::kOneDnn)) {
+  if (MatmulKernelAvailable(MatmulKernel::kOneDnnBf16)) {
     EXPECT_EQ(ParseMatmulKernel("onednn_bf16", "agent.matmul"), MatmulKernel::kOneDnnBf16);
   } else {
+    EXPECT_THROW(ParseMatmulKernel("onednn_bf16", "agent.matmul"), InputError);
+  }
+  if (!MatmulKernelAvailable(MatmulKernel::kOneDnn)) {
     EXPECT_THROW(ParseMatmulKernel("onednn", "agent.matmul"), InputError);
   }
 }

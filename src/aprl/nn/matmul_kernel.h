@@ -27,7 +27,8 @@ inline const std::string kDefaultMatmulKernel = "eigen";
 
 // The kernel a name means; an InputError naming `key` if the name is unknown or this build lacks oneDNN.
 MatmulKernel ParseMatmulKernel(const std::string& name, const std::string& key);
-// Whether this build can run `kernel` (oneDNN is optional at build time: Debian's libdnnl-dev).
+// Whether this build can run `kernel` (oneDNN is optional at build time: Debian's libdnnl-dev) on this
+// processor (BF16 needs AVX512_BF16).
 bool MatmulKernelAvailable(MatmulKernel kernel);
 // The same library in FP32: what the networks outside the critics use.
 MatmulKernel Fp32Of(MatmulKernel kernel);

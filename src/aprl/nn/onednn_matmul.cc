@@ -11,6 +11,7 @@
 #endif
 
 #include <stdexcept>
+#include <string>
 
 namespace aprl {
 
@@ -132,8 +133,16 @@ void OneDnnMultiply(const ConstRef& a, bool trans_a, const ConstRef& b, bool tra
   const Shape shape{m, n, k, lda, ldb, trans_a, trans_b, bias != nullptr, bf16};
   OneThread one_thread;
   auto found = state.products.find(shape);
-  if (found == state.products.end())
-    found = state.products.emplace(shape, MakeProduct(shape, state.engine)).first;
+  if (found == state.products.end()) {
+    try {
+      found = state.products.emplace(shape, MakeProduct(shape, state.engine)).first;
+    } catch (const dnnl::error& e) {
+      throw std::runtime_error("oneDNN cannot build the " + std::to_string(m) + "x" + std::to_string(n) +
+                               "x" + std::to_string(k) + (bf16 ? " BF16" : " FP32") + " product (" +
+                               e.what() + "); set agent.matmul = \"eigen\"");
+    }
+  }
+  found = state.products.emplace(shape, MakeProduct(shape, state.engine)).first;
   Product& p = found->second;
   p.src.set_data_handle(const_cast<void*>(b_data));
   p.weights.set_data_handle(const_cast<void*>(a_data));
