@@ -15,8 +15,8 @@ void Linear::Forward(const ConstMatrixRef& x, Eigen::MatrixXf& y) const {
     throw std::invalid_argument(weight.name + ": input of " + std::to_string(x.rows()) + " rows, expected " +
                                 std::to_string(inputs()));
   }
-  if (matmul_ != MatmulKernel::kEigen) {
-    OneDnnMultiply(weight.value, false, x, false, bias.value.data(), matmul_ == MatmulKernel::kOneDnnBf16, y);
+  if (OnOneDnn()) {
+    OneDnnMultiply(weight.value, false, x, false, bias.value.data(), Bf16(), y);
     return;
   }
   // Starting from the bias and accumulating the product saves the product's zero fill and a bias pass.
@@ -26,8 +26,8 @@ void Linear::Forward(const ConstMatrixRef& x, Eigen::MatrixXf& y) const {
 }
 
 void Linear::ParameterGradients(const ConstMatrixRef& x, const ConstMatrixRef& dy) {
-  if (matmul_ != MatmulKernel::kEigen) {
-    OneDnnMultiply(dy, false, x, true, nullptr, matmul_ == MatmulKernel::kOneDnnBf16, weight.grad);
+  if (OnOneDnn()) {
+    OneDnnMultiply(dy, false, x, true, nullptr, Bf16(), weight.grad);
   } else {
     weight.grad.noalias() = dy * x.transpose();
   }
@@ -35,9 +35,8 @@ void Linear::ParameterGradients(const ConstMatrixRef& x, const ConstMatrixRef& d
 }
 
 void Linear::InputGradient(const ConstMatrixRef& dy, Eigen::MatrixXf& dx, int first, int count) const {
-  if (matmul_ != MatmulKernel::kEigen) {
-    OneDnnMultiply(weight.value.middleCols(first, count), true, dy, false, nullptr,
-                   matmul_ == MatmulKernel::kOneDnnBf16, dx);
+  if (OnOneDnn()) {
+    OneDnnMultiply(weight.value.middleCols(first, count), true, dy, false, nullptr, Bf16(), dx);
     return;
   }
   dx.resize(count, dy.cols());

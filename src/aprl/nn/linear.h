@@ -34,6 +34,9 @@ class Linear {
   Parameter bias;    // outputs × 1
 
  private:
+  bool OnOneDnn() const { return matmul_ != MatmulKernel::kEigen; }
+  bool Bf16() const { return matmul_ == MatmulKernel::kOneDnnBf16; }
+
   MatmulKernel matmul_;
 };
 
