@@ -11,10 +11,9 @@ extern "C" void* __libc_malloc(size_t size);
 
 namespace aprl::testing {
 
-// oneDNN's matmul keeps each call's arguments in small heap maps, and a thread that meets a product shape for
-// the first time (the learners schedule some work dynamically) adds an entry to its table of primitives:
-// bookkeeping below a page an allocation, never a buffer (freed buffers bring the page-fault storm back).
-inline constexpr size_t kOneDnnBookkeepingBytes = 4096;
+// oneDNN's matmul keeps each call's arguments in small heap maps: bookkeeping of at most this many bytes an
+// allocation, never a buffer (freed buffers are what brings the page-fault storm back).
+inline constexpr size_t kOneDnnBookkeepingBytes = 128;
 
 inline std::atomic<bool> malloc_counting{false};
 inline std::atomic<long> malloc_calls{0};

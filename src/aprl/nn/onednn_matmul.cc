@@ -142,7 +142,6 @@ void OneDnnMultiply(const ConstRef& a, bool trans_a, const ConstRef& b, bool tra
                                e.what() + "); set agent.matmul = \"eigen\"");
     }
   }
-  found = state.products.emplace(shape, MakeProduct(shape, state.engine)).first;
   Product& p = found->second;
   p.src.set_data_handle(const_cast<void*>(b_data));
   p.weights.set_data_handle(const_cast<void*>(a_data));
