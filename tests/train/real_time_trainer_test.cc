@@ -315,7 +315,9 @@ TEST(RealTimeTrainerTest, AHotJointWithNoOperatorSitsDownFullyAndIsDampedBeforeT
   settings.faults.hot_from = 2.0;
   Go1Emulator emulator(settings);
   emulator.Start();
-  const Config config = RunFor(emulator, 300);
+  // this test is about leaving the robot, not the link: on a loaded CI machine the in-process emulator
+  // once stalled past the 20 ms state timeout before the joint got hot, and the driver damped instead
+  const Config config = RunFor(emulator, 300, {"real.state_timeout=0.25"});
   const std::filesystem::path dir = FreshDir("real_time_hot");
   int prompts = 0;
   // the operator starts the run, then is gone (end of input) when the joint is hot
