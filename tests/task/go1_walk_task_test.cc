@@ -30,6 +30,7 @@ class FakeRobot : public Robot {
     s.joint_position = target;
     s.joint_torque = 0.5 * target;
     s.body_velocity = {1.5, 0.1, 0.0};
+    s.reference_velocity = reference_velocity;
     s.orientation = Orientation();
     return s;
   }
@@ -42,6 +43,7 @@ class FakeRobot : public Robot {
   double control_dt() const override { return 0.05; }
 
   double roll = 0;  // rad, reported by the next Act
+  Eigen::Vector3d reference_velocity = RobotState{}.reference_velocity;  // reported by the next Act
   double yaw = 0;   // rad, reported by the next Reset or Act
   int resets = 0;
   JointVector last_target = JointVector::Zero();
@@ -80,6 +82,19 @@ TEST(Go1WalkTaskTest, StepSendsFilteredTargetAndShowsCommandedOne) {
   EXPECT_DOUBLE_EQ(r.diagnostics.forward_velocity, 1.5);  // noiseless
   EXPECT_NE(r.observation[kObsBodyVelocity], 1.5f);       // noisy
   EXPECT_EQ(task.episode_step(), 1);
+}
+
+TEST(Go1WalkTaskTest, AnOutsideReferenceIsWhatTheDiagnosticsReportAndTheAgentStillSeesItsEstimate) {
+  FakeRobot robot;
+  robot.reference_velocity = {0.4, 0.0, 0.0};  // an odometry stream beside the robot's 1.5 m/s estimate
+  TaskSettings settings;
+  settings.velocity_noise_std = 0;
+  Go1WalkTask task(robot, settings, RewardSettings{}, 0.05, 1);
+  task.Reset();
+  const StepResult r = task.Step(Constant(0.0f));
+  EXPECT_DOUBLE_EQ(r.diagnostics.forward_velocity, 0.4);
+  EXPECT_FLOAT_EQ(r.observation[kObsBodyVelocity], 1.5f);
+  EXPECT_GT(r.reward_terms.at("velocity"), 25.0);  // the reward is the estimate's, as the agent sees it
 }
 
 TEST(Go1WalkTaskTest, RewardIsSumOfNamedTerms) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -19,6 +20,9 @@ struct RobotState {
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();           // rad/s, body frame
   Eigen::Vector3d accelerometer = Eigen::Vector3d::Zero();  // m/s², body frame (includes gravity reaction)
   Eigen::Vector3d body_velocity = Eigen::Vector3d::Zero();  // m/s, body frame, noiseless
+  // m/s, body frame: an outside measurement (the odometry stream) where body_velocity is the robot's own
+  // estimate; NaN where body_velocity is the truth already (the simulator) or nothing outside measures it
+  Eigen::Vector3d reference_velocity = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::Vector4d foot_force = Eigen::Vector4d::Zero();     // N, normal contact force FR, FL, RR, RL
   double time = 0;                                          // s since the last reset
 };

@@ -105,7 +105,11 @@ StepResult Go1WalkTask::Step(const Eigen::Ref<const Eigen::VectorXf>& action) {
   previous_target_ = command.commanded;
   result.observation =
       BuildObservation(robot_state_, angles, observed_velocity, previous_target_, heading_error);
-  result.diagnostics = {robot_state_.body_velocity.x(), angles.roll, angles.pitch, command.target};
+  // The diagnostics (metrics, evaluation) report the best measurement there is: an outside reference
+  // where the robot only estimates its own velocity, so that an estimator run shows how fast it really went.
+  const double reference = robot_state_.reference_velocity.x();
+  const double forward = std::isnan(reference) ? robot_state_.body_velocity.x() : reference;
+  result.diagnostics = {forward, angles.roll, angles.pitch, command.target};
   return result;
 }
 

@@ -18,7 +18,9 @@ namespace aprl {
 
 // What a step shows besides the agent's view: noiseless values for logging and evaluation.
 struct StepDiagnostics {
-  double forward_velocity = 0;                     // m/s, true body-frame x velocity (no noise)
+  // m/s, body-frame x velocity without noise: the truth in simulation; on the real robot the odometry's
+  // where a stream runs, else the robot's own estimate
+  double forward_velocity = 0;
   double roll = 0;                                 // rad, current
   double pitch = 0;                                // rad, current
   JointVector joint_target = JointVector::Zero();  // set-point sent to the robot (filtered and clipped)

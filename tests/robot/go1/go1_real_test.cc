@@ -80,10 +80,13 @@ TEST(Go1RealTest, NoRobotIsAClearError) {
 // A free UDP port now (the emulator must know where to send odometry before the receiver exists).
 uint16_t FreePort() { return UdpSocket(0).local_port(); }
 
-// The emulator publishing its truth as odometry at 100 Hz, and a Go1Real whose velocity is that odometry.
+// The emulator publishing its truth as odometry at 100 Hz, and a Go1Real whose velocity is that odometry
+// (or, with use_odometry false, its own estimate, the odometry only measuring it).
 struct OdometryRig {
-  explicit OdometryRig(bool from_pose = false, double loss = 0)
-      : port(FreePort()), emulator(EmulatorAt(port, loss)), robot(RealFor(emulator, port, from_pose)) {
+  explicit OdometryRig(bool from_pose = false, double loss = 0, bool use_odometry = true)
+      : port(FreePort()),
+        emulator(EmulatorAt(port, loss)),
+        robot(RealFor(emulator, port, from_pose, use_odometry)) {
     emulator.Start();
   }
   ~OdometryRig() {
@@ -96,9 +99,10 @@ struct OdometryRig {
     e.odometry.loss = loss;
     return e;
   }
-  static Go1RealSettings RealFor(const Go1Emulator& emulator, uint16_t port, bool from_pose) {
+  static Go1RealSettings RealFor(const Go1Emulator& emulator, uint16_t port, bool from_pose, bool use_odometry) {
     Go1RealSettings s = Rig::RealFor(emulator);
-    s.odometry = s.use_odometry = true;
+    s.odometry = true;
+    s.use_odometry = use_odometry;
     s.odometry_stream.port = port;
     s.odometry_stream.from_pose = from_pose;
     return s;
@@ -119,6 +123,7 @@ void ExpectVelocityFollowsTheTruth(OdometryRig& rig, double tolerance) {
     const RobotState reading = rig.robot.Act(k % 20 < 10 ? lean : NominalPose());
     ASSERT_FALSE(rig.robot.odometry_missing()) << "step " << k;
     const Eigen::Vector3d truth = rig.emulator.TrueState().body_velocity;
+    EXPECT_EQ(reading.reference_velocity, reading.body_velocity) << "step " << k;  // the odometry, twice
     largest_error = std::max(largest_error, (reading.body_velocity - truth).norm());
     largest_speed = std::max(largest_speed, truth.norm());
   }
@@ -139,6 +144,24 @@ TEST(Go1RealTest, TheVelocityIsTheEmulatorsOdometry) {
 TEST(Go1RealTest, TheOdometrysPoseDifferentiatedGivesTheVelocity) {
   OdometryRig rig(/*from_pose=*/true);
   ExpectVelocityFollowsTheTruth(rig, 0.15);
+}
+
+TEST(Go1RealTest, WithTheEstimatorTheOdometryIsTheReferenceBesideIt) {
+  OdometryRig rig(/*from_pose=*/false, /*loss=*/0, /*use_odometry=*/false);
+  rig.robot.Reset(NominalPose());
+  JointVector lean = NominalPose();
+  for (int leg = 0; leg < kNumLegs; ++leg) lean[3 * leg + 1] += 0.3;
+  double largest_error = 0, largest_difference = 0;
+  for (int k = 0; k < 20; ++k) {
+    const RobotState reading = rig.robot.Act(k < 10 ? lean : NominalPose());
+    ASSERT_TRUE(reading.reference_velocity.allFinite()) << "step " << k;
+    const Eigen::Vector3d truth = rig.emulator.TrueState().body_velocity;
+    largest_error = std::max(largest_error, (reading.reference_velocity - truth).norm());
+    largest_difference = std::max(largest_difference, (reading.reference_velocity - reading.body_velocity).norm());
+  }
+  EXPECT_LT(largest_error, 0.15);      // the reference is the odometry
+  EXPECT_GT(largest_difference, 0.0);  // and the velocity the estimator's own
+  EXPECT_EQ(rig.robot.estimator_error().samples, 21);
 }
 
 TEST(Go1RealTest, OdometryThatStopsIsMissingNotReused) {

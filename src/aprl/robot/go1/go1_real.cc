@@ -42,6 +42,7 @@ RobotState Go1Real::Read() {
   if (odometry_) {
     const std::optional<Eigen::Vector3d> truth = odometry_->TakeVelocity();
     if (truth) {
+      r.reference_velocity = *truth;
       std::lock_guard lock(error_mutex_);
       estimator_error_.Add(r.body_velocity - *truth);
     }
