@@ -5,6 +5,7 @@
 // scenario's scene and sim keys; the default is the training scene of configs/aprl.toml.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -27,10 +28,15 @@ void RunRandomTargets(benchmark::State& state, const SimSettings& settings) {
   Rng rng(1, "bench.targets");
   const JointVector lower = JointLowerLimits(), upper = JointUpperLimits();
   int resets = 0;
+  // the most contacts and constraint rows any physics step needed (MuJoCo's own high-water marks, which
+  // a reset clears): what the scene's <size nconmax njmax> must hold
+  int max_contacts = 0, max_rows = 0;
   for (auto _ : state) {
     JointVector target = NominalPose();
     for (int j = 0; j < kNumJoints; ++j) target[j] += rng.Uniform(-0.3, 0.3);
     const RobotState s = robot.Act(target.cwiseMax(lower).cwiseMin(upper));
+    max_contacts = std::max(max_contacts, robot.data()->maxuse_con);
+    max_rows = std::max(max_rows, robot.data()->maxuse_efc);
     const Eigen::Vector4d& q = s.orientation;
     const double up = 1 - 2 * (q[1] * q[1] + q[2] * q[2]);  // body z axis' vertical component
     if (robot.trunk_position().z() < 0.15 || up < 0.866) {
@@ -44,6 +50,9 @@ void RunRandomTargets(benchmark::State& state, const SimSettings& settings) {
       static_cast<double>(state.iterations()) * robot.control_dt(), benchmark::Counter::kIsRate);
   state.counters["resets"] = resets;
   state.counters["substeps"] = robot.substeps();
+  state.counters["max_contacts"] = max_contacts;
+  state.counters["max_rows"] = max_rows;
+  state.counters["buffer_MB"] = robot.data()->nbuffer / 1e6;  // what every reset clears
 }
 
 // The defaults (configs/aprl.toml), in the --scenario's scene.
