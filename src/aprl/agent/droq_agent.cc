@@ -30,14 +30,17 @@ void DroqAgent::Reinitialize() {
 float DroqAgent::SampleNextActionsAndUpdateDynamics(const TransitionBatch& batch) {
   // The actor does not change during the critic steps, so a' ~ π(s') for all slices is drawn up front:
   // noise serially (one stream, independent of the thread count), the forward passes in parallel. The
-  // dynamics step is independent of both and fills a thread's idle time here.
+  // dynamics step is independent of both and shares the work. The schedule is static so that a task
+  // always runs on the same thread: a oneDNN primitive belongs to the thread that built it, and a
+  // dynamic schedule that moved the dynamics step to the other thread built its primitives again there,
+  // in the middle of training (caught by the allocation test on a loaded machine).
   const int b = batch_size(), slices = utd(), last = (slices - 1) * b;
   for (auto& s : next_samples_) {
     s.noise.resize(action_dim_, b);
     actor_rng_.FillNormal(s.noise.data(), static_cast<int>(s.noise.size()));
   }
   float dynamics_loss = 0;
-#pragma omp parallel for num_threads(settings_.threads) schedule(dynamic, 1)
+#pragma omp parallel for num_threads(settings_.threads) schedule(static, 1)
   for (int task = 0; task <= slices; ++task) {
     if (task == 0) {
       dynamics_loss =
