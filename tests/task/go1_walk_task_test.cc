@@ -43,8 +43,8 @@ class FakeRobot : public Robot {
   double control_dt() const override { return 0.05; }
 
   double roll = 0;  // rad, reported by the next Act
-  Eigen::Vector3d reference_velocity = RobotState{}.reference_velocity;  // reported by the next Act
   double yaw = 0;   // rad, reported by the next Reset or Act
+  Eigen::Vector3d reference_velocity = RobotState{}.reference_velocity;  // reported by the next Act
   int resets = 0;
   JointVector last_target = JointVector::Zero();
 };

@@ -21,7 +21,7 @@ struct Transition {
   float discount = 1;  // 0 after a fall
   Eigen::VectorXf next_observation;
   bool fell = false;
-  double forward_velocity = 0;  // m/s, body-frame x velocity: the odometry's where a stream runs, else estimated
+  double forward_velocity = 0;  // m/s, body-frame x: the odometry's where a stream runs, else estimated
   RewardTerms reward_terms{};
   double soft_limit = 0;         // A the action was taken under
   double lateness_ms = 0;        // how late the step's control deadline was met

@@ -99,7 +99,8 @@ struct OdometryRig {
     e.odometry.loss = loss;
     return e;
   }
-  static Go1RealSettings RealFor(const Go1Emulator& emulator, uint16_t port, bool from_pose, bool use_odometry) {
+  static Go1RealSettings RealFor(const Go1Emulator& emulator, uint16_t port, bool from_pose,
+                                 bool use_odometry) {
     Go1RealSettings s = Rig::RealFor(emulator);
     s.odometry = true;
     s.use_odometry = use_odometry;
@@ -157,7 +158,8 @@ TEST(Go1RealTest, WithTheEstimatorTheOdometryIsTheReferenceBesideIt) {
     ASSERT_TRUE(reading.reference_velocity.allFinite()) << "step " << k;
     const Eigen::Vector3d truth = rig.emulator.TrueState().body_velocity;
     largest_error = std::max(largest_error, (reading.reference_velocity - truth).norm());
-    largest_difference = std::max(largest_difference, (reading.reference_velocity - reading.body_velocity).norm());
+    largest_difference =
+        std::max(largest_difference, (reading.reference_velocity - reading.body_velocity).norm());
   }
   EXPECT_LT(largest_error, 0.15);      // the reference is the odometry
   EXPECT_GT(largest_difference, 0.0);  // and the velocity the estimator's own
