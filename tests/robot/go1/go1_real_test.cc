@@ -113,12 +113,18 @@ struct OdometryRig {
   Go1Real robot;
 };
 
+// The nominal pose with every thigh 0.3 rad further back: held by the legs' PD, it moves the trunk.
+JointVector ThighsLeanedBack() {
+  JointVector lean = NominalPose();
+  for (int leg = 0; leg < kNumLegs; ++leg) lean[3 * leg + 1] += 0.3;
+  return lean;
+}
+
 // Pushes the standing robot forward with its own legs' PD: a target leaning the thighs back makes the trunk
 // move, so velocities are not all zero; checks each reading's velocity against the emulator's truth.
 void ExpectVelocityFollowsTheTruth(OdometryRig& rig, double tolerance) {
   rig.robot.Reset(NominalPose());
-  JointVector lean = NominalPose();
-  for (int leg = 0; leg < kNumLegs; ++leg) lean[3 * leg + 1] += 0.3;
+  const JointVector lean = ThighsLeanedBack();
   double largest_error = 0, largest_speed = 0;
   for (int k = 0; k < 40; ++k) {
     const RobotState reading = rig.robot.Act(k % 20 < 10 ? lean : NominalPose());
@@ -150,8 +156,7 @@ TEST(Go1RealTest, TheOdometrysPoseDifferentiatedGivesTheVelocity) {
 TEST(Go1RealTest, WithTheEstimatorTheOdometryIsTheReferenceBesideIt) {
   OdometryRig rig(/*from_pose=*/false, /*loss=*/0, /*use_odometry=*/false);
   rig.robot.Reset(NominalPose());
-  JointVector lean = NominalPose();
-  for (int leg = 0; leg < kNumLegs; ++leg) lean[3 * leg + 1] += 0.3;
+  const JointVector lean = ThighsLeanedBack();
   double largest_error = 0, largest_difference = 0;
   for (int k = 0; k < 20; ++k) {
     const RobotState reading = rig.robot.Act(k < 10 ? lean : NominalPose());
