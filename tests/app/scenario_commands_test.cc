@@ -55,6 +55,16 @@ TEST(ScenarioCommandsTest, EvalWritesTheProtocolsResultPerScenario) {
   }
   EXPECT_EQ(ReadJson(dir / "eval" / "ramp.json"), j);
 
+  // With --set the result is printed, and the run's own file, of its own config, stays as it was.
+  const CommandRun changed = RunAprl("eval --json --run " + dir.string() +
+                                     " --scenario ramp --set eval.episodes=1 task.path_lookahead=0");
+  ASSERT_EQ(changed.exit_code, 0) << changed.err;
+  EXPECT_EQ(nlohmann::json::parse(changed.out).at("episodes").size(), 1u);
+  EXPECT_EQ(ReadJson(dir / "eval" / "ramp.json"), j);
+  const CommandRun misspelt = RunAprl("eval --run " + dir.string() + " --set task.path_lookahed=2");
+  EXPECT_EQ(misspelt.exit_code, 2);
+  EXPECT_THAT(misspelt.err, HasSubstr("did you mean 'task.path_lookahead'"));
+
   const CommandRun frozen =
       RunAprl("eval --json --episodes 1 --run " + dir.string() + " --scenario frozen_joint");
   ASSERT_EQ(frozen.exit_code, 0) << frozen.err;

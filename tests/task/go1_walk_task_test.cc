@@ -41,9 +41,11 @@ class FakeRobot : public Robot {
     return {q.w(), q.x(), q.y(), q.z()};
   }
   double control_dt() const override { return 0.05; }
+  std::optional<Eigen::Vector2d> ground_position() const override { return position; }
 
-  double roll = 0;  // rad, reported by the next Act
-  double yaw = 0;   // rad, reported by the next Reset or Act
+  std::optional<Eigen::Vector2d> position;  // m, the ground position the task reads when it asks
+  double roll = 0;                          // rad, reported by the next Act
+  double yaw = 0;                           // rad, reported by the next Reset or Act
   Eigen::Vector3d reference_velocity = RobotState{}.reference_velocity;  // reported by the next Act
   int resets = 0;
   JointVector last_target = JointVector::Zero();
@@ -218,12 +220,59 @@ TEST(Go1WalkTaskTest, AHeldHeadingIsTheOneAtReset) {
   other.RestoreState(saved);
   robot.yaw = 0.6;
   EXPECT_NEAR(other.Step(Constant(0)).observation[kObsHeading], 0.1, 1e-6);
-  // A state of layout 1 (before the start yaw was saved) still loads, with a start yaw of 0.
+  // A state of layout 1 (before the start yaw and position were saved) still loads, with a start yaw of 0.
   std::vector<double> layout1 = saved;
   layout1[0] = 1;
-  layout1.pop_back();
+  layout1.resize(layout1.size() - 4);
   other.RestoreState(layout1);
   EXPECT_NEAR(other.Step(Constant(0)).observation[kObsHeading], 0.6, 1e-6);
+}
+
+TEST(Go1WalkTaskTest, AHeldHeadingAimsAtThePathAheadWhereThePositionIsKnown) {
+  FakeRobot robot;
+  TaskSettings settings;
+  settings.velocity_noise_std = 0;
+  settings.path_lookahead = 2.0;
+  Go1WalkTask task(robot, settings, RewardSettings{}, 0.05, 1);
+  robot.position = Eigen::Vector2d(1.0, 2.0);
+  robot.yaw = 0.5;
+  task.Reset();
+  // 3 m along the start heading and 0.5 m to its left: the target turns right by atan(0.5 / 2).
+  const Eigen::Vector2d along(std::cos(0.5), std::sin(0.5));
+  const Eigen::Vector2d left(-std::sin(0.5), std::cos(0.5));
+  robot.position = Eigen::Vector2d(1.0, 2.0) + 3.0 * along + 0.5 * left;
+  const double turn = std::atan2(0.5, 2.0);
+  EXPECT_NEAR(task.Step(Constant(0)).observation[kObsHeading], turn, 1e-6);
+  robot.yaw = 0.5 - turn;  // heading for the path: no error
+  EXPECT_NEAR(task.Step(Constant(0)).observation[kObsHeading], 0.0, 1e-6);
+
+  // The path's start is saved state: a restored task aims at the same axis, a layout-2 state (before it
+  // was saved) holds the start heading.
+  const std::vector<double> saved = task.SaveState();
+  Go1WalkTask other(robot, settings, RewardSettings{}, 0.05, 2);
+  other.RestoreState(saved);
+  EXPECT_NEAR(other.Step(Constant(0)).observation[kObsHeading], 0.0, 1e-6);
+  std::vector<double> layout2 = saved;
+  layout2[0] = 2;
+  layout2.resize(layout2.size() - 3);
+  other.RestoreState(layout2);
+  EXPECT_NEAR(other.Step(Constant(0)).observation[kObsHeading], -turn, 1e-6);
+
+  // Without a lookahead, or without a measured position, the start heading is held.
+  settings.path_lookahead = 0;
+  Go1WalkTask start_heading(robot, settings, RewardSettings{}, 0.05, 3);
+  robot.yaw = 0.5;
+  start_heading.Reset();
+  robot.position = Eigen::Vector2d(0.0, 5.0);
+  robot.yaw = 0.6;
+  EXPECT_NEAR(start_heading.Step(Constant(0)).observation[kObsHeading], 0.1, 1e-6);
+  settings.path_lookahead = 2.0;
+  robot.position.reset();
+  Go1WalkTask unmeasured(robot, settings, RewardSettings{}, 0.05, 4);
+  robot.yaw = 0.5;
+  unmeasured.Reset();
+  robot.yaw = 0.6;
+  EXPECT_NEAR(unmeasured.Step(Constant(0)).observation[kObsHeading], 0.1, 1e-6);
 }
 
 TEST(Go1WalkTaskTest, RestoreRejectsBadState) {

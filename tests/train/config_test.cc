@@ -69,7 +69,8 @@ TEST(ConfigTest, LearnerKeysOfTheOldLayoutMoveToDroqOnlyInAFileOfThatLayout) {
   EXPECT_EQ(c.agent.algorithm, "droq");
   // In a file of the new layout the old keys are refused, naming both learners' keys.
   const auto mixed = WriteFile("mixed.toml", "[agent]\nalgorithm = 'crossq'\nutd = 3\n");
-  EXPECT_THAT(ErrorOf(mixed), HasSubstr("unknown config key 'agent.utd'; did you mean 'droq.utd' or 'crossq.utd'?"));
+  EXPECT_THAT(ErrorOf(mixed),
+              HasSubstr("unknown config key 'agent.utd'; did you mean 'droq.utd' or 'crossq.utd'?"));
   EXPECT_THAT(ErrorOf({}, {"agent.batch_size=64"}), HasSubstr("'droq.batch_size' or 'crossq.batch_size'"));
 }
 
@@ -84,7 +85,8 @@ TEST(ConfigTest, EachLearnerHasItsOwnDefaultsAndAKeyOfTheOtherLearnerIsRefused) 
   EXPECT_THAT(other, HasSubstr("--set crossq.utd=2: crossq.utd is a key of the crossq learner, but "
                                "agent.algorithm is 'droq'"));
   EXPECT_THAT(other, HasSubstr("--set agent.algorithm=crossq"));
-  EXPECT_THAT(ErrorOf({}, {"agent.algorithm=crossq", "droq.tau=0.1"}), HasSubstr("a key of the droq learner"));
+  EXPECT_THAT(ErrorOf({}, {"agent.algorithm=crossq", "droq.tau=0.1"}),
+              HasSubstr("a key of the droq learner"));
   const std::string unknown = ErrorOf({}, {"agent.algorithm=sac"});
   EXPECT_THAT(unknown, HasSubstr("agent.algorithm"));
   EXPECT_THAT(unknown, HasSubstr("droq"));
@@ -137,6 +139,7 @@ TEST(ConfigTest, ARunFolderWrittenBeforeAKeyKeepsTheOldMeaningAPresetGetsTheDefa
   const std::string old_run = std::string(kResolvedConfigHeader) + ": ...\n\n[task]\naction_range = 1.0\n";
   const Config old = LoadConfig(WriteFile("old_run.toml", old_run), {});
   EXPECT_FALSE(old.task.hold_heading);
+  EXPECT_EQ(old.task.path_lookahead, 0.0);   // they held the start heading itself
   EXPECT_EQ(old.limits.shrink_cooldown, 0);  // nor these
   EXPECT_EQ(old.limits.recovery_steps, 0);
   EXPECT_EQ(old.reward.lateral_weight, 0.0);

@@ -1,7 +1,10 @@
 // `aprl eval`: the evaluation protocol (DESIGN.md §5) for a run's deterministic policy in a scenario; the
-// result goes to stdout (table or JSON) and to <run>/eval/<scenario>.json.
+// result goes to stdout (table or JSON) and, unless --set changed the run's config, to
+// <run>/eval/<scenario>.json.
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "aprl/app/commands.h"
 #include "aprl/app/trained_agent.h"
@@ -18,6 +21,7 @@ struct EvalOptions {
   int episodes = 0;
   double seconds = 0;
   bool json = false;
+  std::vector<std::string> overrides;
 };
 
 }  // namespace
@@ -32,13 +36,19 @@ void AddEvalCommand(CLI::App& app) {
   command->add_option("--seconds", o->seconds, "velocity window, s (default eval.seconds = 20)")
       ->check(CLI::Range(0.05, 3600.0));
   command->add_flag("--json", o->json, "print one JSON object");
+  command
+      ->add_option("--set", o->overrides,
+                   "evaluate with one key of the run's config changed, e.g. --set task.path_lookahead=2 "
+                   "(the result is printed, not written into the run)")
+      ->take_all();
   command->callback([o] {
-    Config config = RunConfigInScenario(o->run, o->scenario);
+    Config config = RunConfigInScenario(o->run, o->scenario, o->overrides);
     if (o->episodes > 0) config.eval.episodes = o->episodes;
     if (o->seconds > 0) config.eval.set_window(o->seconds);
     const std::unique_ptr<Agent> agent = LoadTrainedAgent(o->run, config);
     const PolicyEval eval = EvaluatePolicy(config, *agent, o->scenario);
-    WriteEvalResult(o->run, o->scenario, ToJson(eval));
+    // The run's own evaluation file is the one of its own config; a changed one would overwrite it.
+    if (o->overrides.empty()) WriteEvalResult(o->run, o->scenario, ToJson(eval));
     std::cout << (o->json ? ToJson(eval).dump(2) + "\n" : Table(eval));
   });
 }

@@ -36,6 +36,7 @@ class MujocoGo1 : public Robot {
   }
   RobotState Act(const JointVector& target) override;
   double control_dt() const override { return robot_.control_dt; }
+  std::optional<Eigen::Vector2d> ground_position() const override { return trunk_position().head<2>(); }
   // The motor board's side (the emulator): one physics step with `torque` applied, clipped to the actuator
   // limits (none on a pinned joint), no PD and no pushes; returns the reading after it.
   RobotState StepTorque(const JointVector& torque);

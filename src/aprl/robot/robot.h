@@ -4,6 +4,7 @@
 
 #include <array>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Core>
 
@@ -49,6 +50,8 @@ class Robot {
   virtual RobotState Act(const JointVector& target) = 0;
   // The control period in seconds.
   virtual double control_dt() const = 0;
+  // The trunk's position on the ground (world x, y), m, where something measures it; none by default.
+  virtual std::optional<Eigen::Vector2d> ground_position() const { return std::nullopt; }
 };
 
 }  // namespace aprl

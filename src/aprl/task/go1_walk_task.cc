@@ -13,7 +13,7 @@ namespace {
 
 // Bumped whenever the layout of SaveState changes, so an old checkpoint is refused instead of misread.
 // Layout 2 appends the start yaw; layout 1 (without it) still loads, with a start yaw of 0.
-constexpr double kStateLayoutVersion = 2;
+constexpr double kStateLayoutVersion = 3;
 
 void AppendJoints(const JointVector& v, std::vector<double>& out) {
   out.insert(out.end(), v.begin(), v.end());
@@ -65,7 +65,16 @@ Eigen::Vector3d Go1WalkTask::ObservedVelocity(const RobotState& state) {
 
 std::optional<double> Go1WalkTask::HeadingError(const EulerAngles& angles) const {
   if (!settings_.hold_heading) return std::nullopt;
-  return WrapAngle(angles.yaw - start_yaw_);
+  return WrapAngle(angles.yaw - TargetYaw());
+}
+
+double Go1WalkTask::TargetYaw() const {
+  const std::optional<Eigen::Vector2d> position = robot_.ground_position();
+  if (settings_.path_lookahead <= 0 || !position || !start_position_) return start_yaw_;
+  // Left of the path is positive; the target turns right by the angle to the axis point lookahead ahead.
+  const Eigen::Vector2d from_start = *position - *start_position_;
+  const double left = -std::sin(start_yaw_) * from_start.x() + std::cos(start_yaw_) * from_start.y();
+  return start_yaw_ - std::atan2(left, settings_.path_lookahead);
 }
 
 Eigen::VectorXf Go1WalkTask::Reset() {
@@ -77,6 +86,7 @@ Eigen::VectorXf Go1WalkTask::Reset() {
   const EulerAngles angles = EulerXYZ(robot_state_.orientation);
   reward_.Reset(robot_state_, angles);
   start_yaw_ = angles.yaw;
+  start_position_ = robot_.ground_position();
   episode_step_ = 0;
   started_ = true;
   return BuildObservation(robot_state_, angles, ObservedVelocity(robot_state_), previous_target_,
@@ -128,14 +138,17 @@ std::vector<double> Go1WalkTask::SaveState() const {
   out.push_back(static_cast<double>(memory.yaw_changes.size()));
   out.insert(out.end(), memory.yaw_changes.begin(), memory.yaw_changes.end());
   out.push_back(start_yaw_);
+  out.push_back(start_position_ ? 1.0 : 0.0);
+  const Eigen::Vector2d start = start_position_.value_or(Eigen::Vector2d::Zero());
+  out.insert(out.end(), {start.x(), start.y()});
   return out;
 }
 
 void Go1WalkTask::RestoreState(const std::vector<double>& state) {
   StateReader in(state);
   const double layout = in.Next();
-  if (layout != kStateLayoutVersion && layout != 1) {
-    throw InputError("task state has layout version " + std::to_string(layout) + ", expected 1 or " +
+  if (layout != 1 && layout != 2 && layout != kStateLayoutVersion) {
+    throw InputError("task state has layout version " + std::to_string(layout) + ", expected 1 to " +
                      std::to_string(kStateLayoutVersion));
   }
   const bool started = in.Next() != 0.0;
@@ -158,6 +171,14 @@ void Go1WalkTask::RestoreState(const std::vector<double>& state) {
   }
   for (int i = 0; i < num_changes; ++i) memory.yaw_changes.push_back(in.Next());
   const double start_yaw = layout >= 2 ? in.Next() : 0.0;
+  // Layouts before 3 had no start position: such a run held its start heading (task.path_lookahead 0).
+  std::optional<Eigen::Vector2d> start_position;
+  if (layout >= 3) {
+    const bool measured = in.Next() != 0.0;
+    const double x = in.Next();
+    const double y = in.Next();
+    if (measured) start_position = Eigen::Vector2d(x, y);
+  }
   if (!in.done())
     throw InputError("task state has " + std::to_string(state.size()) + " values, more than expected");
 
@@ -167,6 +188,7 @@ void Go1WalkTask::RestoreState(const std::vector<double>& state) {
   pipeline_.filter().set_history(history);
   previous_target_ = previous_target;
   start_yaw_ = start_yaw;
+  start_position_ = start_position;
   reward_.set_memory(memory);
   noise_rng_.set_state(rng_state);
 }

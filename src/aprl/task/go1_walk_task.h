@@ -62,8 +62,10 @@ class Go1WalkTask {
 
  private:
   Eigen::Vector3d ObservedVelocity(const RobotState& state);
-  // wrap(yaw − the episode's start yaw) when the task holds its heading; nothing otherwise.
+  // wrap(yaw − TargetYaw()) when the task holds its heading; nothing otherwise.
   std::optional<double> HeadingError(const EulerAngles& angles) const;
+  // The held heading: the start yaw, turned towards the start path's axis with task.path_lookahead.
+  double TargetYaw() const;
 
   Robot& robot_;
   const TaskSettings settings_;
@@ -75,7 +77,8 @@ class Go1WalkTask {
   int episode_step_ = 0;
   // q_cmd of the last executed action: the observation's "previous joint target".
   JointVector previous_target_ = NominalPose();
-  double start_yaw_ = 0;  // rad, the heading held with task.hold_heading
+  double start_yaw_ = 0;                           // rad, the heading held with task.hold_heading
+  std::optional<Eigen::Vector2d> start_position_;  // m, where the episode's path starts (if measured)
   RobotState robot_state_;
 };
 
