@@ -237,11 +237,11 @@ TEST(Go1WalkTaskTest, AHeldHeadingAimsAtThePathAheadWhereThePositionIsKnown) {
   robot.position = Eigen::Vector2d(1.0, 2.0);
   robot.yaw = 0.5;
   task.Reset();
-  // 3 m along the start heading and 0.5 m to its left: the target turns right by atan(0.5 / 2).
+  // 3 m along the start heading and 0.25 m to its left: the target turns right by atan(0.25 / 2).
   const Eigen::Vector2d along(std::cos(0.5), std::sin(0.5));
   const Eigen::Vector2d left(-std::sin(0.5), std::cos(0.5));
-  robot.position = Eigen::Vector2d(1.0, 2.0) + 3.0 * along + 0.5 * left;
-  const double turn = std::atan2(0.5, 2.0);
+  robot.position = Eigen::Vector2d(1.0, 2.0) + 3.0 * along + 0.25 * left;
+  const double turn = std::atan2(0.25, 2.0);
   EXPECT_NEAR(task.Step(Constant(0)).observation[kObsHeading], turn, 1e-6);
   robot.yaw = 0.5 - turn;  // heading for the path: no error
   EXPECT_NEAR(task.Step(Constant(0)).observation[kObsHeading], 0.0, 1e-6);
@@ -257,6 +257,11 @@ TEST(Go1WalkTaskTest, AHeldHeadingAimsAtThePathAheadWhereThePositionIsKnown) {
   layout2.resize(layout2.size() - 3);
   other.RestoreState(layout2);
   EXPECT_NEAR(other.Step(Constant(0)).observation[kObsHeading], -turn, 1e-6);
+
+  // Far off the line the correction stops at 10°: the robot is not sent back across.
+  robot.position = Eigen::Vector2d(1.0, 2.0) + 3.0 * along + 4.0 * left;
+  robot.yaw = 0.5;
+  EXPECT_NEAR(task.Step(Constant(0)).observation[kObsHeading], 10 * std::numbers::pi / 180, 1e-6);
 
   // Without a lookahead, or without a measured position, the start heading is held.
   settings.path_lookahead = 0;

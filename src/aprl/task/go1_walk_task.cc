@@ -1,6 +1,8 @@
 #include "aprl/task/go1_walk_task.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -14,6 +16,7 @@ namespace {
 // Bumped whenever the layout of SaveState changes, so an old checkpoint is refused instead of misread.
 // Layout 2 appends the start yaw; layout 1 (without it) still loads, with a start yaw of 0.
 constexpr double kStateLayoutVersion = 3;
+constexpr double kMaxPathCorrection = 10 * std::numbers::pi / 180;  // rad: the heading term's margin
 
 void AppendJoints(const JointVector& v, std::vector<double>& out) {
   out.insert(out.end(), v.begin(), v.end());
@@ -71,10 +74,13 @@ std::optional<double> Go1WalkTask::HeadingError(const EulerAngles& angles) const
 double Go1WalkTask::TargetYaw() const {
   const std::optional<Eigen::Vector2d> position = robot_.ground_position();
   if (settings_.path_lookahead <= 0 || !position || !start_position_) return start_yaw_;
-  // Left of the path is positive; the target turns right by the angle to the axis point lookahead ahead.
+  // Left of the path is positive; the target turns right by the angle to the axis point lookahead ahead,
+  // at most kMaxPathCorrection, so that a robot far off its line (early in training, wandering) is asked
+  // for nearly the start heading, not to turn and walk back across.
   const Eigen::Vector2d from_start = *position - *start_position_;
   const double left = -std::sin(start_yaw_) * from_start.x() + std::cos(start_yaw_) * from_start.y();
-  return start_yaw_ - std::atan2(left, settings_.path_lookahead);
+  const double correction = std::atan2(left, settings_.path_lookahead);
+  return start_yaw_ - std::clamp(correction, -kMaxPathCorrection, kMaxPathCorrection);
 }
 
 Eigen::VectorXf Go1WalkTask::Reset() {

@@ -18,9 +18,10 @@ struct TaskSettings {
   // that its policies walk in arcs (2–5 put-backs per 20 s of evaluation, docs/results/README.md).
   bool hold_heading = true;
   // With hold_heading, m: the held heading aims at the start path's axis this far ahead of the robot's
-  // projection on it (pure pursuit), so that a small heading bias leaves an offset of lookahead·tan(bias)
-  // instead of a drift that grows with the distance walked. Needs the robot's ground position (the
-  // simulator has it; the real robot does not, and holds the start heading). 0 = the start heading.
+  // projection on it (pure pursuit, turned by at most 10°), so that a small heading bias leaves an offset
+  // of lookahead·tan(bias) instead of a drift that grows with the distance walked. Needs the robot's ground
+  // position (the simulator has it; the real robot does not, and holds the start heading). 0 = the start
+  // heading.
   double path_lookahead = 2.0;
 };
 
