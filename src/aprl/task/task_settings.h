@@ -21,8 +21,9 @@ struct TaskSettings {
   // projection on it (pure pursuit, turned by at most 10°), so that a small heading bias leaves an offset
   // of lookahead·tan(bias) instead of a drift that grows with the distance walked. Needs the robot's ground
   // position (the simulator has it; the real robot does not, and holds the start heading). 0 = the start
-  // heading.
-  double path_lookahead = 2.0;
+  // heading: the default, because training with 2 m was slower on 3 of 3 screening seeds, while policies
+  // trained on the start heading and evaluated with 2 m had no put-back (docs/results/README.md).
+  double path_lookahead = 0.0;
 };
 
 // Weights of the reward terms of spec §4; each term is reported by name in the step result.
