@@ -57,7 +57,7 @@ TEST(ScenarioCommandsTest, EvalWritesTheProtocolsResultPerScenario) {
 
   // With --set the result is printed, and the run's own file, of its own config, stays as it was.
   const CommandRun changed = RunAprl("eval --json --run " + dir.string() +
-                                     " --scenario ramp --set eval.episodes=1 task.path_lookahead=0");
+                                     " --scenario ramp --set eval.episodes=1 task.path_lookahead=2");
   ASSERT_EQ(changed.exit_code, 0) << changed.err;
   EXPECT_EQ(nlohmann::json::parse(changed.out).at("episodes").size(), 1u);
   EXPECT_EQ(ReadJson(dir / "eval" / "ramp.json"), j);

@@ -16,7 +16,7 @@ namespace {
 // Bumped whenever the layout of SaveState changes, so an old checkpoint is refused instead of misread.
 // Layout 2 appends the start yaw; layout 1 (without it) still loads, with a start yaw of 0.
 constexpr double kStateLayoutVersion = 3;
-constexpr double kMaxPathCorrection = 10 * std::numbers::pi / 180;  // rad: the heading term's margin
+constexpr double kMaxPathCorrection = 10 * std::numbers::pi / 180;  // rad (the default heading margin)
 
 void AppendJoints(const JointVector& v, std::vector<double>& out) {
   out.insert(out.end(), v.begin(), v.end());
