@@ -14,7 +14,8 @@ namespace aprl {
 namespace {
 
 // Bumped whenever the layout of SaveState changes, so an old checkpoint is refused instead of misread.
-// Layout 2 appends the start yaw; layout 1 (without it) still loads, with a start yaw of 0.
+// Layout 3 appends the path's start position, layout 2 the start yaw; layouts 1 and 2 still load (start yaw
+// 0 for layout 1, no start position, so the start heading is held, for both).
 constexpr double kStateLayoutVersion = 3;
 constexpr double kMaxPathCorrection = 10 * std::numbers::pi / 180;  // rad (the default heading margin)
 
