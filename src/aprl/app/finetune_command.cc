@@ -73,7 +73,8 @@ void AddFinetuneCommand(CLI::App& app) {
       throw InputError("--out must differ from --run: fine-tuning never modifies the original run");
     }
     Config config = RunConfigInScenario(source, o->scenario, o->overrides);
-    config.train.steps = static_cast<int>(CheckpointStore::StepOf(checkpoint)) + o->steps;
+    config.train.finetune_start = static_cast<int>(CheckpointStore::StepOf(checkpoint));
+    config.train.steps = config.train.finetune_start + o->steps;
     config.train.eval_seconds = 0;  // evaluated here, before and after, with the scenario's protocol
     Trainer trainer(config, out, Log, isatty(STDERR_FILENO) != 0);
     CreateRunFolder(out, config, o->force);

@@ -201,6 +201,10 @@ void AddTrainKeys(ConfigSchema& s, TrainSettings& c) {
   s.AddDouble("train.eval_seconds", &c.eval_seconds, 0.0, 3600.0, "deterministic evaluation at the end, s");
   s.AddInt("train.video_every", &c.video_every, 0, kMax, "steps between video clips in videos/; 0 = none");
   s.AddDouble("train.video_seconds", &c.video_seconds, 0.1, 600.0, "simulated length of each clip, s");
+  s.AddInt("train.finetune_start", &c.finetune_start, 0, kMax,
+           "step fine-tuning started at (set by aprl finetune); 0 = not a fine-tune");
+  s.AddDouble("train.finetune_share", &c.finetune_share, 0.0, 1.0,
+              "share of each batch from the transitions since train.finetune_start; 0 = uniform");
 }
 
 void AddEvalKeys(ConfigSchema& s, EvalSettings& c) {

@@ -15,6 +15,10 @@ struct TrainSettings {
   double eval_seconds = 20.0;     // deterministic evaluation at the end of the run; 0 = none
   int video_every = 0;  // steps between video clips of the deterministic policy (run/videos/); 0 = none
   double video_seconds = 5.0;  // simulated length of each clip, s
+  // Fine-tuning (aprl finetune sets finetune_start): the share of each update's batch drawn from the
+  // transitions collected since that step, so the new dynamics are not outnumbered by the old run's buffer.
+  int finetune_start = 0;      // the step fine-tuning started at; 0 = not a fine-tune
+  double finetune_share = 0;   // share of each batch from the fine-tuning's own transitions; 0 = uniform
 };
 
 }  // namespace aprl

@@ -146,7 +146,8 @@ void Trainer::Step() {
 }
 
 void Trainer::Update(double soft_limit) {
-  buffer_.Sample(agent_->samples_per_update(), &batch_);
+  buffer_.SampleWithRecent(agent_->samples_per_update(), config_.train.finetune_start,
+                           config_.train.finetune_share, &batch_);
   const ActionPenalty* penalty = action_limits_.Penalty(soft_limit);
   if (safety_) {
     safety_->sum.set(penalty, &safety_->penalty);
