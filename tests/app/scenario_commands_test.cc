@@ -96,7 +96,8 @@ TEST(ScenarioCommandsTest, FinetuneContinuesInANewFolderAndLeavesTheOriginalUnto
   EXPECT_EQ(ReadJson(out / "eval" / "grass.json").at("scenario"), "grass");
   EXPECT_EQ(ReadJson(out / "eval" / "grass_before.json").at("episodes").size(), 2u);
   EXPECT_THAT(ReadText(out / "config.toml"), HasSubstr("scene_grass.xml"));
-  EXPECT_THAT(ReadText(out / "config.toml"), HasSubstr("finetune_start = 120"));  // the step it continued from
+  EXPECT_THAT(ReadText(out / "config.toml"),
+              HasSubstr("finetune_start = 120"));  // the step it continued from
   // the learning curve continues the source's: its rows, then the fine-tuning's
   std::ifstream metrics(out / "metrics.csv");
   std::string line, last;

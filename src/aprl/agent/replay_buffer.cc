@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <cmath>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -198,7 +198,8 @@ void ReplayBuffer::Sample(int n, TransitionBatch* batch) {
 void ReplayBuffer::SampleWithRecent(int n, int64_t since, double share, TransitionBatch* batch) {
   const int64_t recent = total_inserted_ - since;
   if (share <= 0 || since <= total_inserted_ - size_ || recent <= 0) return Sample(n, batch);
-  if (n < 0) throw std::invalid_argument("ReplayBuffer::SampleWithRecent with negative n " + std::to_string(n));
+  if (n < 0)
+    throw std::invalid_argument("ReplayBuffer::SampleWithRecent with negative n " + std::to_string(n));
   batch->Resize(obs_dim_, action_dim_, n);
   for (int j = 0; j < n; ++j) {
     // Column j is a recent one when the running count share·(j + 1) passes a whole number.

@@ -46,7 +46,8 @@ void CopyCurve(const std::filesystem::path& from, const std::filesystem::path& t
                const std::vector<std::string>& columns) {
   if (!std::filesystem::exists(from / file)) return;
   if (!MetricsWriter::HasColumns(from / file, columns)) {
-    Log((from / file).string() + " has another column layout; the new " + file + " starts at the fine-tuning");
+    Log((from / file).string() + " has another column layout; the new " + file +
+        " starts at the fine-tuning");
     return;
   }
   std::filesystem::copy_file(from / file, to / file, std::filesystem::copy_options::overwrite_existing);

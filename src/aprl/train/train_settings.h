@@ -17,8 +17,8 @@ struct TrainSettings {
   double video_seconds = 5.0;  // simulated length of each clip, s
   // Fine-tuning (aprl finetune sets finetune_start): the share of each update's batch drawn from the
   // transitions collected since that step, so the new dynamics are not outnumbered by the old run's buffer.
-  int finetune_start = 0;      // the step fine-tuning started at; 0 = not a fine-tune
-  double finetune_share = 0;   // share of each batch from the fine-tuning's own transitions; 0 = uniform
+  int finetune_start = 0;     // the step fine-tuning started at; 0 = not a fine-tune
+  double finetune_share = 0;  // share of each batch from the fine-tuning's own transitions; 0 = uniform
 };
 
 }  // namespace aprl
