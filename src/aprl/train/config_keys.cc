@@ -205,6 +205,8 @@ void AddTrainKeys(ConfigSchema& s, TrainSettings& c) {
            "step fine-tuning started at (set by aprl finetune); 0 = not a fine-tune");
   s.AddDouble("train.finetune_share", &c.finetune_share, 0.0, 1.0,
               "share of each batch from the transitions since train.finetune_start; 0 = uniform");
+  s.AddDouble("train.finetune_anchor", &c.finetune_anchor, 0.0, 1e6,
+              "weight of the actor's pull towards the policy the fine-tuning started from; 0 = off");
 }
 
 void AddEvalKeys(ConfigSchema& s, EvalSettings& c) {

@@ -22,6 +22,8 @@ inline constexpr char kFinalFolder[] = "final";
 
 inline constexpr char kEvalFolder[] = "eval";     // evaluation results, one file per scenario
 inline constexpr char kVideoFolder[] = "videos";  // clips of train.video_every
+// A fine-tuning's start policy for train.finetune_anchor, written once when the fine-tuning begins.
+inline constexpr char kAnchorFile[] = "finetune_anchor.safetensors";
 
 // The default run folder: runs/<preset>_s<seed>, the preset being the config file's stem ("aprl"), or
 // runs/<preset>_<scenario>_s<seed> for a run trained in a scenario.

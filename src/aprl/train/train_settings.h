@@ -19,6 +19,7 @@ struct TrainSettings {
   // transitions collected since that step, so the new dynamics are not outnumbered by the old run's buffer.
   int finetune_start = 0;     // the step fine-tuning started at; 0 = not a fine-tune
   double finetune_share = 0;  // share of each batch from the fine-tuning's own transitions; 0 = uniform
+  double finetune_anchor = 0;  // w of the actor's pull w‖a − a₀(s)‖² towards the start policy; 0 = off
 };
 
 }  // namespace aprl

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "aprl/agent/agent.h"
+#include "aprl/agent/policy_anchor.h"
 #include "aprl/agent/replay_buffer.h"
 #include "aprl/agent/safety_critic.h"
 #include "aprl/core/random.h"
@@ -69,6 +70,7 @@ class Trainer {
   };
 
   void Step();
+  void LoadAnchor();
   Eigen::VectorXf ChooseAction(double soft_limit);
   // One agent update with the actor penalised at `soft_limit` (the step's A of Algorithm 1 line 8).
   void Update(double soft_limit);
@@ -96,6 +98,10 @@ class Trainer {
   ActionLimits action_limits_;
   DynamicsSurprise surprise_;
   std::unique_ptr<Safety> safety_;
+  // With train.finetune_anchor: the agent as the fine-tuning began, whose actor the anchor pulls towards.
+  std::unique_ptr<Agent> anchor_agent_;
+  std::unique_ptr<PolicyAnchor> anchor_;
+  SumPenalty anchor_sum_{nullptr, nullptr};
   Rng warmup_rng_;
   CheckpointStore checkpoints_;
   std::unique_ptr<MetricsWriter> metrics_writer_;

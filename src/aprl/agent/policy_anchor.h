@@ -1,0 +1,27 @@
+// The pull of a fine-tuning actor towards the policy it started from, P(s, a) = w · ‖a − tanh μ₀(s)‖²,
+// added to the actor loss beside the soft limit's penalty: the actor may not follow the critics far from
+// the gait it already has while they are still wrong about the new dynamics.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "aprl/agent/action_penalty.h"
+#include "aprl/agent/actor.h"
+
+namespace aprl {
+
+class PolicyAnchor : public ActionPenalty {
+ public:
+  // `start` (not owned, outlives this) is the actor as fine-tuning began; `weight` is w > 0.
+  PolicyAnchor(const Actor* start, float weight) : start_(start), weight_(weight) {}
+
+  void Evaluate(const Eigen::MatrixXf& observations, const Eigen::MatrixXf& actions,
+                Eigen::RowVectorXf& penalty, Eigen::MatrixXf& gradient) const override;
+
+ private:
+  const Actor* start_;
+  float weight_;
+  mutable MlpWorkspace workspace_;  // the start actor's activations, reused across calls
+};
+
+}  // namespace aprl
