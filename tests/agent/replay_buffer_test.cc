@@ -185,34 +185,6 @@ TEST(ReplayBufferTest, SameSeedSameSamples) {
   EXPECT_TRUE(BitEqual(batch_a, batch_b));
 }
 
-TEST(ReplayBufferTest, TheRecentShareComesFromTheRecentTransitionsSpreadOverTheBatch) {
-  ReplayBuffer buffer(8, kObsDim, kActionDim, 4);
-  for (int i = 0; i < 12; ++i) InsertNumbered(&buffer, i);  // wrapped: slots hold 4 .. 11
-  TransitionBatch batch;
-  buffer.SampleWithRecent(400, 10, 0.25, &batch);
-  const std::vector<int> numbers = Numbers(batch);
-  std::set<int> recent_seen, rest_seen;
-  for (int j = 0; j < 400; ++j) {
-    (j % 4 == 3 ? recent_seen : rest_seen).insert(numbers[j]);  // every fourth column is a recent one
-  }
-  EXPECT_EQ(recent_seen, (std::set<int>{10, 11}));
-  EXPECT_EQ(rest_seen, (std::set<int>{4, 5, 6, 7, 8, 9, 10, 11}));
-}
-
-TEST(ReplayBufferTest, WithoutARecentShareOrOlderDataItSamplesAsSample) {
-  for (const auto& [since, share] : {std::pair<int64_t, double>{5, 0.0}, {4, 0.5}, {0, 0.5}}) {
-    ReplayBuffer a(8, kObsDim, kActionDim, 6), b(8, kObsDim, kActionDim, 6);
-    for (int i = 0; i < 12; ++i) {
-      InsertNumbered(&a, i);
-      InsertNumbered(&b, i);
-    }
-    TransitionBatch batch_a, batch_b;
-    a.Sample(64, &batch_a);
-    b.SampleWithRecent(64, since, share, &batch_b);
-    EXPECT_TRUE(BitEqual(batch_a, batch_b)) << "since " << since << ", share " << share;
-  }
-}
-
 class ReplayBufferFileTest : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -123,8 +123,9 @@ std::map<std::string, std::string> FinalFiles(const fs::path& run) {
   return files;
 }
 
-TEST(ScenarioCommandsTest, AnAnchoredFinetuneKeepsItsStartPolicyAcrossACrash) {
+TEST(ScenarioCommandsTest, AFinetuneIsAnchoredToItsStartPolicyAcrossACrash) {
   const fs::path dir = TinyRun("anchor_source");
+  EXPECT_FALSE(fs::exists(dir / "finetune_anchor.safetensors"));  // training has no start policy
   const std::string tmp = ::testing::TempDir();
   const auto finetune = [&](const std::string& name, const std::string& extra, const std::string& env = "") {
     fs::remove_all(tmp + name);
@@ -132,25 +133,16 @@ TEST(ScenarioCommandsTest, AnAnchoredFinetuneKeepsItsStartPolicyAcrossACrash) {
                        name + extra,
                    env);
   };
-  const std::string anchored = " --set train.finetune_anchor=1000";
-  ASSERT_EQ(finetune("anchor_whole", anchored).exit_code, 0);
+  ASSERT_EQ(finetune("anchor_whole", "").exit_code, 0);  // train.finetune_anchor = 100 by default
   EXPECT_TRUE(fs::exists(tmp + "anchor_whole/finetune_anchor.safetensors"));
-  ASSERT_EQ(finetune("anchor_free", "").exit_code, 0);
+  ASSERT_EQ(finetune("anchor_free", " --set train.finetune_anchor=0").exit_code, 0);
   EXPECT_FALSE(fs::exists(tmp + "anchor_free/finetune_anchor.safetensors"));
   EXPECT_TRUE(FinalFiles(tmp + "anchor_whole") != FinalFiles(tmp + "anchor_free"));  // the pull changes it
 
   // Killed after the first checkpoint (step 120), resumed: the same start policy, so the same result.
-  EXPECT_NE(finetune("anchor_crashed", anchored, "APRL_FAULT=kill@step:150").exit_code, 0);
+  EXPECT_NE(finetune("anchor_crashed", "", "APRL_FAULT=kill@step:150").exit_code, 0);
   ASSERT_EQ(RunAprl("resume --run " + tmp + "anchor_crashed").exit_code, 0);
   EXPECT_TRUE(FinalFiles(tmp + "anchor_crashed") == FinalFiles(tmp + "anchor_whole"));
-
-  // Outside a fine-tuning there is no start policy: refused before anything is written.
-  const fs::path train_out = tmp + "anchor_train";
-  fs::remove_all(train_out);
-  const CommandRun train = RunAprl("train --steps 60 --out " + train_out.string() + kSmallRun + anchored);
-  EXPECT_EQ(train.exit_code, 2);
-  EXPECT_THAT(train.err, HasSubstr("train.finetune_anchor"));
-  EXPECT_FALSE(fs::exists(train_out / "config.toml"));
 }
 
 // Frames of a video as RGB bytes, decoded by ffmpeg.

@@ -4,7 +4,6 @@
 #include <array>
 #include <bit>
 #include <cerrno>
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -193,20 +192,6 @@ void ReplayBuffer::Sample(int n, TransitionBatch* batch) {
   if (n < 0) throw std::invalid_argument("ReplayBuffer::Sample with negative n " + std::to_string(n));
   batch->Resize(obs_dim_, action_dim_, n);
   for (int j = 0; j < n; ++j) CopyTo(static_cast<int>(rng_.Below(static_cast<uint64_t>(size_))), j, batch);
-}
-
-void ReplayBuffer::SampleWithRecent(int n, int64_t since, double share, TransitionBatch* batch) {
-  const int64_t recent = total_inserted_ - since;
-  if (share <= 0 || since <= total_inserted_ - size_ || recent <= 0) return Sample(n, batch);
-  if (n < 0)
-    throw std::invalid_argument("ReplayBuffer::SampleWithRecent with negative n " + std::to_string(n));
-  batch->Resize(obs_dim_, action_dim_, n);
-  for (int j = 0; j < n; ++j) {
-    // Column j is a recent one when the running count share·(j + 1) passes a whole number.
-    const bool from_recent = std::floor(share * (j + 1)) > std::floor(share * j);
-    const uint64_t draw = rng_.Below(static_cast<uint64_t>(from_recent ? recent : size_));
-    CopyTo(static_cast<int>(from_recent ? (since + static_cast<int64_t>(draw)) % capacity_ : draw), j, batch);
-  }
 }
 
 void ReplayBuffer::Recent(int n, TransitionBatch* batch) const {

@@ -27,11 +27,6 @@ class ReplayBuffer {
   // allocate when `batch` already has the sizes for n. Throws std::logic_error when the buffer is empty.
   void Sample(int n, TransitionBatch* batch);
 
-  // As Sample, but a `share` of the columns, spread evenly over the batch, is drawn only from the stored
-  // transitions inserted as number `since` or later (numbered from 0). Exactly Sample when share is 0 or
-  // every stored transition is that recent, so a run that never fine-tunes samples as before.
-  void SampleWithRecent(int n, int64_t since, double share, TransitionBatch* batch);
-
   // The last min(n, size()) inserted transitions, oldest first.
   void Recent(int n, TransitionBatch* batch) const;
 

@@ -203,10 +203,8 @@ void AddTrainKeys(ConfigSchema& s, TrainSettings& c) {
   s.AddDouble("train.video_seconds", &c.video_seconds, 0.1, 600.0, "simulated length of each clip, s");
   s.AddInt("train.finetune_start", &c.finetune_start, 0, kMax,
            "step fine-tuning started at (set by aprl finetune); 0 = not a fine-tune");
-  s.AddDouble("train.finetune_share", &c.finetune_share, 0.0, 1.0,
-              "share of each batch from the transitions since train.finetune_start; 0 = uniform");
   s.AddDouble("train.finetune_anchor", &c.finetune_anchor, 0.0, 1e6,
-              "weight of the actor's pull towards the policy the fine-tuning started from; 0 = off");
+              "aprl finetune: weight of the actor's pull towards the policy it started from; 0 = off");
 }
 
 void AddEvalKeys(ConfigSchema& s, EvalSettings& c) {

@@ -15,11 +15,10 @@ struct TrainSettings {
   double eval_seconds = 20.0;     // deterministic evaluation at the end of the run; 0 = none
   int video_every = 0;  // steps between video clips of the deterministic policy (run/videos/); 0 = none
   double video_seconds = 5.0;  // simulated length of each clip, s
-  // Fine-tuning (aprl finetune sets finetune_start): the share of each update's batch drawn from the
-  // transitions collected since that step, so the new dynamics are not outnumbered by the old run's buffer.
-  int finetune_start = 0;     // the step fine-tuning started at; 0 = not a fine-tune
-  double finetune_share = 0;  // share of each batch from the fine-tuning's own transitions; 0 = uniform
-  double finetune_anchor = 0;  // w of the actor's pull w‖a − a₀(s)‖² towards the start policy; 0 = off
+  // Fine-tuning (aprl finetune sets finetune_start): the actor is pulled towards the policy it started
+  // from, so that it cannot follow critics that are still wrong about the new dynamics far from its gait.
+  int finetune_start = 0;        // the step fine-tuning started at; 0 = not a fine-tune
+  double finetune_anchor = 100;  // w of the pull w‖a − a₀(s)‖² towards the start policy; 0 = off
 };
 
 }  // namespace aprl

@@ -52,10 +52,6 @@ Trainer::Trainer(const Config& config, const std::filesystem::path& run_dir,
       progress_(terminal) {
   if (config.safety.weight > 0)
     safety_ = std::make_unique<Safety>(config, static_cast<uint64_t>(config.run.seed));
-  if (config.train.finetune_anchor > 0 && config.train.finetune_start == 0) {
-    throw InputError("train.finetune_anchor pulls a fine-tuning towards the policy it started from: use it "
-                     "with aprl finetune (which sets train.finetune_start), or set it to 0");
-  }
   observation_ = task_.Reset();
 }
 
@@ -64,7 +60,7 @@ Trainer::~Trainer() = default;
 int64_t Trainer::ResumeFromCheckpoint() {
   checkpoints_.LoadNewest([this](const std::filesystem::path& checkpoint) { LoadCheckpoint(checkpoint); },
                           log_);
-  if (config_.train.finetune_anchor > 0) LoadAnchor();
+  if (config_.train.finetune_anchor > 0 && config_.train.finetune_start > 0) LoadAnchor();
   // Rows after the checkpoint are rewritten by this session, identically.
   MetricsWriter::TruncateAfter(run_dir_ / kMetricsFile, counters_.step);
   LimitsLog::TruncateAfter(run_dir_, counters_.step);
@@ -86,8 +82,8 @@ int64_t Trainer::ContinueFrom(const std::filesystem::path& checkpoint) {
 // The policy the fine-tuning started from, read from the file ContinueFrom wrote, so that a resumed
 // fine-tuning is pulled towards the same one.
 void Trainer::LoadAnchor() {
-  anchor_agent_ = MakeAgent(task_.observation_dim(), kActionDim, config_.agent,
-                            static_cast<uint64_t>(config_.run.seed));
+  anchor_agent_ =
+      MakeAgent(task_.observation_dim(), kActionDim, config_.agent, static_cast<uint64_t>(config_.run.seed));
   LoadAgent(*anchor_agent_, run_dir_ / kAnchorFile);
   anchor_ = std::make_unique<PolicyAnchor>(&anchor_agent_->actor(),
                                            static_cast<float>(config_.train.finetune_anchor));
@@ -165,8 +161,7 @@ void Trainer::Step() {
 }
 
 void Trainer::Update(double soft_limit) {
-  buffer_.SampleWithRecent(agent_->samples_per_update(), config_.train.finetune_start,
-                           config_.train.finetune_share, &batch_);
+  buffer_.Sample(agent_->samples_per_update(), &batch_);
   const ActionPenalty* penalty = action_limits_.Penalty(soft_limit);
   if (anchor_) {
     anchor_sum_.set(penalty, anchor_.get());
