@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "aprl/agent/safety_critic.h"
 #include "aprl/core/random.h"
 
 namespace aprl {
@@ -50,6 +51,38 @@ TEST(PolicyAnchorTest, PullsTowardsTheStartPoliciesDeterministicAction) {
       EXPECT_NEAR(gradient(i, j), (p_plus[j] - p_minus[j]) / 2e-2f, 2e-3f);
     }
   }
+}
+
+TEST(PolicyAnchorTest, WithTheNoiseItPullsTowardsTheStartPoliciesSampleUnderThatNoise) {
+  Actor start(kObs, kAct, ActorSpec{.hidden = {8, 8}});
+  Rng init(4, "actor");
+  start.Reinitialize(init);
+  const PolicyAnchor anchor(&start, 3.0f);
+  const Eigen::MatrixXf obs = RandomMatrix(kObs, 5, 7);
+  TanhGaussianSample sample;
+  sample.noise = RandomMatrix(kAct, 5, 8) * 2.0f;
+  MlpWorkspace ws;
+  start.Sample(obs, ws, sample);
+  Eigen::RowVectorXf penalty;
+  Eigen::MatrixXf gradient;
+
+  anchor.EvaluateSampled(obs, sample.action, sample.noise, penalty, gradient);
+  EXPECT_EQ(penalty.maxCoeff(), 0.0f);  // the start policy's own samples are not pulled
+  EXPECT_EQ(gradient.cwiseAbs().maxCoeff(), 0.0f);
+  const Eigen::MatrixXf deterministic = start.DeterministicAction(obs, ws);
+  anchor.EvaluateSampled(obs, deterministic, sample.noise, penalty, gradient);
+  for (int j = 0; j < 5; ++j) {
+    const Eigen::VectorXf d = deterministic.col(j) - sample.action.col(j);
+    EXPECT_NEAR(penalty[j], 3.0f * d.squaredNorm(), 1e-5f);
+    EXPECT_TRUE(gradient.col(j).isApprox(6.0f * d, 1e-5f));
+  }
+  // Beside the soft limit's penalty (the trainer's SumPenalty), the noise reaches the anchor too.
+  const SumPenalty sum(nullptr, &anchor);
+  Eigen::RowVectorXf summed;
+  Eigen::MatrixXf summed_gradient;
+  sum.EvaluateSampled(obs, deterministic, sample.noise, summed, summed_gradient);
+  EXPECT_EQ(summed, penalty);
+  EXPECT_EQ(summed_gradient, gradient);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Fine-tuning with and without the anchor on the CrossQ grid (seeds 0-4, the protocol's episodes 1000+):
+"""Fine-tuning with and without the anchor on the CrossQ grid (seeds 0-4) and DroQ's (seeds 0-2), episodes 1000+:
 evaluation velocity before and after in every scenario, from the anchored runs (anchor_runs/) and the
 grid's banked fine-tunes without it (../grid/runs)."""
 import json
@@ -33,7 +33,17 @@ for method in ("aprl", "restricted"):
     for scenario in ("ramp", "mattress", "grass", "frozen_joint"):
         for label, runs in (
                 (f"{method}, no anchor (banked grid)", [grid / f"{method}_s{s}_ft_{scenario}" for s in range(5)]),
+                (f"{method}, anchor 100 to tanh μ₀ (first version)",
+                 [here / "anchor_det_runs" / f"{method}_s{s}_ft_{scenario}" for s in range(5)]),
                 (f"{method}, anchor 100", [here / "anchor_runs" / f"{method}_s{s}_ft_{scenario}" for s in range(5)])):
             line = row(label, runs, scenario)
             if line:
                 print(line)
+droq = here.parent / "droq_grid" / "runs"
+for label, runs in (("DroQ aprl, no anchor (banked)", [droq / f"aprl_s{s}_ft_frozen_joint" for s in range(3)]),
+                    ("DroQ aprl, anchor 100 to tanh μ₀ (first version)",
+                     [here / "anchor_det_runs" / f"droq_aprl_s{s}_ft_frozen_joint" for s in range(3)]),
+                    ("DroQ aprl, anchor 100", [here / "anchor_runs" / f"droq_aprl_s{s}_ft_frozen_joint" for s in range(3)])):
+    line = row(label, runs, "frozen_joint")
+    if line:
+        print(line)

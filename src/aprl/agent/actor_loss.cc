@@ -13,7 +13,7 @@ float ActorLoss::Gradients(Actor& actor, NormMode mode, const ConstMatrixRef& ob
   float penalty_mean = 0;
   if (penalty != nullptr) {
     observation_ = obs;
-    penalty->Evaluate(observation_, sample_.action, penalty_, penalty_gradient_);
+    penalty->EvaluateSampled(observation_, sample_.action, noise, penalty_, penalty_gradient_);
     d_action_ += inv_b * penalty_gradient_;
     penalty_mean = penalty_.mean();
   }

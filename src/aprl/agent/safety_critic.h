@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -117,6 +118,9 @@ class SumPenalty : public ActionPenalty {
 
   void Evaluate(const Eigen::MatrixXf& observations, const Eigen::MatrixXf& actions,
                 Eigen::RowVectorXf& penalty, Eigen::MatrixXf& gradient) const override;
+  void EvaluateSampled(const Eigen::MatrixXf& observations, const Eigen::MatrixXf& actions,
+                       const Eigen::MatrixXf& noise, Eigen::RowVectorXf& penalty,
+                       Eigen::MatrixXf& gradient) const override;
 
   void set(const ActionPenalty* a, const ActionPenalty* b) {
     a_ = a;
@@ -124,6 +128,11 @@ class SumPenalty : public ActionPenalty {
   }
 
  private:
+  using Term = std::function<void(const ActionPenalty*, Eigen::RowVectorXf&, Eigen::MatrixXf&)>;
+  // a_ + b_, each term evaluated by `evaluate` (zero when both are null).
+  void Sum(const Term& evaluate, const Eigen::MatrixXf& actions, Eigen::RowVectorXf& penalty,
+           Eigen::MatrixXf& gradient) const;
+
   const ActionPenalty* a_;
   const ActionPenalty* b_;
   mutable Eigen::RowVectorXf penalty_b_;  // scratch for the second term, reused across calls
