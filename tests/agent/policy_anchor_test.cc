@@ -19,13 +19,20 @@ Eigen::MatrixXf RandomMatrix(int rows, int cols, uint64_t seed) {
   return m;
 }
 
-TEST(PolicyAnchorTest, PullsTowardsTheStartPoliciesDeterministicAction) {
-  Actor start(kObs, kAct, ActorSpec{.hidden = {8, 8}});
-  Rng init(3, "actor");
-  start.Reinitialize(init);
+// The start policy: a small actor with fixed weights.
+class PolicyAnchorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Rng init(3, "actor");
+    start.Reinitialize(init);
+  }
+  Actor start{kObs, kAct, ActorSpec{.hidden = {8, 8}}};
+  MlpWorkspace ws;
+};
+
+TEST_F(PolicyAnchorTest, PullsTowardsTheStartPoliciesDeterministicAction) {
   const PolicyAnchor anchor(&start, 10.0f);
   const Eigen::MatrixXf obs = RandomMatrix(kObs, 6, 1);
-  MlpWorkspace ws;
   const Eigen::MatrixXf at_start = start.DeterministicAction(obs, ws);
   Eigen::RowVectorXf penalty;
   Eigen::MatrixXf gradient;
@@ -53,15 +60,11 @@ TEST(PolicyAnchorTest, PullsTowardsTheStartPoliciesDeterministicAction) {
   }
 }
 
-TEST(PolicyAnchorTest, WithTheNoiseItPullsTowardsTheStartPoliciesSampleUnderThatNoise) {
-  Actor start(kObs, kAct, ActorSpec{.hidden = {8, 8}});
-  Rng init(4, "actor");
-  start.Reinitialize(init);
+TEST_F(PolicyAnchorTest, WithTheNoiseItPullsTowardsTheStartPoliciesSampleUnderThatNoise) {
   const PolicyAnchor anchor(&start, 3.0f);
   const Eigen::MatrixXf obs = RandomMatrix(kObs, 5, 7);
   TanhGaussianSample sample;
   sample.noise = RandomMatrix(kAct, 5, 8) * 2.0f;
-  MlpWorkspace ws;
   start.Sample(obs, ws, sample);
   Eigen::RowVectorXf penalty;
   Eigen::MatrixXf gradient;
