@@ -30,7 +30,7 @@ def row(label, runs, scenario):
 print("| fine-tuning | scenario | seeds | before | after | faster after | per seed |")
 print("| --- | --- | --- | --- | --- | --- | --- |")
 for method in ("aprl", "restricted"):
-    for scenario in ("ramp", "mattress", "grass", "frozen_joint"):
+    for scenario in ("flat", "ramp", "mattress", "grass", "frozen_joint"):
         for label, runs in (
                 (f"{method}, no anchor (banked grid)", [grid / f"{method}_s{s}_ft_{scenario}" for s in range(5)]),
                 (f"{method}, anchor 100 to tanh μ₀ (first version)",
