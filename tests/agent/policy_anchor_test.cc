@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "aprl/agent/safety_critic.h"
+#include "aprl/agent/sum_penalty.h"
 #include "aprl/core/random.h"
 
 namespace aprl {

@@ -1,12 +1,13 @@
 #include "aprl/agent/safety_critic.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
 
-#include <gtest/gtest.h>
-
+#include "aprl/agent/sum_penalty.h"
 #include "aprl/core/error.h"
 #include "testing/gradient_check.h"
 

@@ -14,6 +14,7 @@
 #include "aprl/agent/policy_anchor.h"
 #include "aprl/agent/replay_buffer.h"
 #include "aprl/agent/safety_critic.h"
+#include "aprl/agent/sum_penalty.h"
 #include "aprl/core/random.h"
 #include "aprl/limits/action_limits.h"
 #include "aprl/limits/dynamics_surprise.h"
