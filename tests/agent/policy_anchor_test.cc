@@ -4,20 +4,15 @@
 
 #include "aprl/agent/sum_penalty.h"
 #include "aprl/core/random.h"
+#include "testing/gradient_check.h"
 
 namespace aprl {
 namespace {
 
+using testing::RandomMatrix;
+
 constexpr int kObs = 5;
 constexpr int kAct = 3;
-
-Eigen::MatrixXf RandomMatrix(int rows, int cols, uint64_t seed) {
-  Rng rng(seed, "anchor_test");
-  Eigen::MatrixXf m(rows, cols);
-  for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) m(i, j) = static_cast<float>(rng.Uniform() * 1.6 - 0.8);
-  return m;
-}
 
 // The start policy: a small actor with fixed weights.
 class PolicyAnchorTest : public ::testing::Test {
@@ -32,7 +27,7 @@ class PolicyAnchorTest : public ::testing::Test {
 
 TEST_F(PolicyAnchorTest, PullsTowardsTheStartPoliciesDeterministicAction) {
   const PolicyAnchor anchor(&start, 10.0f);
-  const Eigen::MatrixXf obs = RandomMatrix(kObs, 6, 1);
+  const Eigen::MatrixXf obs = RandomMatrix(kObs, 6, 1, 0.8f);
   const Eigen::MatrixXf at_start = start.DeterministicAction(obs, ws);
   Eigen::RowVectorXf penalty;
   Eigen::MatrixXf gradient;
@@ -42,7 +37,7 @@ TEST_F(PolicyAnchorTest, PullsTowardsTheStartPoliciesDeterministicAction) {
   EXPECT_EQ(penalty.maxCoeff(), 0.0f);
   EXPECT_EQ(gradient.cwiseAbs().maxCoeff(), 0.0f);
 
-  const Eigen::MatrixXf away = at_start + RandomMatrix(kAct, 6, 2) * 0.5f;
+  const Eigen::MatrixXf away = at_start + RandomMatrix(kAct, 6, 2, 0.4f);
   anchor.Evaluate(obs, away, penalty, gradient);
   for (int j = 0; j < 6; ++j) {
     EXPECT_NEAR(penalty[j], 10.0f * (away.col(j) - at_start.col(j)).squaredNorm(), 1e-5f);
@@ -62,9 +57,9 @@ TEST_F(PolicyAnchorTest, PullsTowardsTheStartPoliciesDeterministicAction) {
 
 TEST_F(PolicyAnchorTest, WithTheNoiseItPullsTowardsTheStartPoliciesSampleUnderThatNoise) {
   const PolicyAnchor anchor(&start, 3.0f);
-  const Eigen::MatrixXf obs = RandomMatrix(kObs, 5, 7);
+  const Eigen::MatrixXf obs = RandomMatrix(kObs, 5, 7, 0.8f);
   TanhGaussianSample sample;
-  sample.noise = RandomMatrix(kAct, 5, 8) * 2.0f;
+  sample.noise = RandomMatrix(kAct, 5, 8, 1.6f);
   start.Sample(obs, ws, sample);
   Eigen::RowVectorXf penalty;
   Eigen::MatrixXf gradient;

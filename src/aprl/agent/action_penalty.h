@@ -16,9 +16,8 @@ class ActionPenalty {
   // The same for actions the actor sampled as a = tanh(μ + σε) with ε = `noise` (action_dim × n), for a
   // penalty that compares them with another policy's sample under the same noise; by default Evaluate.
   virtual void EvaluateSampled(const Eigen::MatrixXf& observations, const Eigen::MatrixXf& actions,
-                               const Eigen::MatrixXf& noise, Eigen::RowVectorXf& penalty,
+                               const Eigen::MatrixXf& /*noise*/, Eigen::RowVectorXf& penalty,
                                Eigen::MatrixXf& gradient) const {
-    (void)noise;
     Evaluate(observations, actions, penalty, gradient);
   }
 };
