@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev            # network layers
   libdnnl-dev              # oneDNN matmul: agent.matmul = onednn / onednn_bf16 (issue 18)
+  ocl-icd-opencl-dev       # only a recommends of libdnnl-dev, but its CMake package requires OpenCL
   libmujoco-dev libqhull-dev  # physics (MuJoCo 2.2.2; its CMake package names the qhull headers)
   libtomlplusplus-dev      # configs
   libcli11-dev             # command line
