@@ -44,6 +44,9 @@ TEST(PresetsTest, APRLWaitsAfterAShrinkAndAprlPaperIsAlgorithmOneAsWritten) {
   EXPECT_EQ(paper.limits.shrink_cooldown, 0);
   EXPECT_EQ(paper.limits.recovery_steps, 0);
   EXPECT_GT(Preset("aprl").limits.recovery_steps, 0);
+  // The fit of a fresh policy inside A belongs to every soft-limit method, not to one surprise rule.
+  EXPECT_GT(Preset("aprl").limits.fit_steps, 0);
+  EXPECT_EQ(Preset("non_adaptive").limits.fit_steps, Preset("aprl").limits.fit_steps);
   // The one thing it changes, the surprise rule: with the cooldown and the recovery set back, it is aprl.
   Config same = paper;
   same.limits.shrink_cooldown = Preset("aprl").limits.shrink_cooldown;
@@ -70,6 +73,7 @@ TEST(PresetsTest, ReferenceIsTheReleasedCode) {
   EXPECT_EQ(c.limits.shrink_cooldown, 0);
   EXPECT_EQ(c.limits.recovery_steps, 0);
   EXPECT_EQ(c.reward.lateral_weight, 0.0);
+  EXPECT_EQ(c.limits.fit_steps, 0);  // its fresh policy acts as initialised
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ namespace aprl {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -126,6 +127,34 @@ TEST(TrainerTest, EveryMethodPresetTrainsWithEitherLearner) {
       EXPECT_TRUE(std::isfinite(std::stod(MetricsColumn(dir, "q_mean").back()))) << name;
     }
   }
+}
+
+// limits.fit_steps: the fresh policy is fitted inside A just before it first acts and after a network
+// reset, so the first steps of learning act inside the limit far more often than without the fit.
+TEST(TrainerTest, TheFreshPolicyIsFittedInsideTheLimitBeforeItActsAndAfterAReset) {
+  std::map<int, std::string> logs;
+  // over steps 100-150: the share of action dimensions outside A, and the penalty of the actor's samples
+  std::map<int, double> outside, penalty;
+  for (const int fit_steps : {0, 1000}) {
+    Config config = SmallRun(150);
+    config.limits.fit_steps = fit_steps;
+    config.limits.adaptive = false;
+    config.limits.reset_interval = 250;  // > 125 calm steps × utd 2: a reset at step 126
+    const auto dir = FreshDir("fit_" + std::to_string(fit_steps));
+    CreateRunFolder(dir, config, false);
+    Trainer trainer(config, dir, [&](const std::string& line) { logs[fit_steps] += line + "\n"; }, false);
+    std::atomic<bool> stop{false};
+    ASSERT_TRUE(trainer.Run(stop));
+    outside[fit_steps] = std::stod(MetricsColumn(dir, "fraction_outside").back());
+    penalty[fit_steps] = std::stod(MetricsColumn(dir, "penalty").back());
+  }
+  EXPECT_THAT(logs[1000], HasSubstr("step 100: the policy fitted inside A = "));
+  EXPECT_THAT(logs[1000], HasSubstr("step 126: networks re-initialised"));
+  EXPECT_THAT(logs[1000], HasSubstr("step 126: the policy fitted inside A = "));
+  EXPECT_THAT(logs[0], Not(HasSubstr("fitted")));
+  EXPECT_GT(outside[0], 0.5);
+  EXPECT_LT(outside[1000], 0.75 * outside[0]);
+  EXPECT_LT(penalty[1000], 0.2 * penalty[0]);
 }
 
 TEST(TrainerTest, StoppedAndResumedRunEqualsUninterruptedRun) {

@@ -76,6 +76,9 @@ class Agent {
   // costs are compared (`aprl bench`). Returns the critic loss.
   virtual float CriticUpdate(const ConstMatrixRef& observation, const ConstMatrixRef& action,
                              const CriticTargetInputs& target) = 0;
+  // One actor step on α log π + P alone (the critics not consulted, α kept), on obs with fresh policy noise:
+  // fits a fresh policy inside the soft limit before it acts (limits.fit_steps). Returns the mean P before it.
+  virtual float FitActorToPenalty(const ConstMatrixRef& observation, const ActionPenalty& penalty) = 0;
   // A sampled action for one observation (exploration), from the agent's own generator.
   virtual Eigen::VectorXf SampleAction(const Eigen::VectorXf& observation) = 0;
   // tanh(μ(s)) for one observation (evaluation, with the running normalisation statistics).

@@ -24,11 +24,30 @@ Eigen::VectorXf SacAgent::DeterministicAction(const Eigen::VectorXf& observation
   return actor_.DeterministicAction(observation, act_workspace_).col(0);
 }
 
+void SacAgent::DrawPolicyNoise(const ConstMatrixRef& obs) {
+  noise_.resize(action_dim_, obs.cols());
+  actor_rng_.FillNormal(noise_.data(), static_cast<int>(noise_.size()));
+}
+
+float SacAgent::FitActorToPenalty(const ConstMatrixRef& observation, const ActionPenalty& penalty) {
+  DrawPolicyNoise(observation);
+  // No value yet: Q ≡ 0, so the loss is the entropy term and the penalty.
+  const ActionValueGradient no_value = [](const ConstMatrixRef&, const ConstMatrixRef& action, float,
+                                          Eigen::RowVectorXf& q, Eigen::MatrixXf& d_action) {
+    q.setZero(action.cols());
+    d_action.setZero(action.rows(), action.cols());
+  };
+  UpdateInfo info;
+  actor_loss_.Gradients(actor_, NormMode::kTraining, observation, noise_, temperature_.value(), no_value,
+                        &penalty, info);
+  actor_.Step(actor_loss_.workspace());
+  return info.penalty;
+}
+
 void SacAgent::UpdateActorAndTemperature(NormMode mode, const ConstMatrixRef& obs,
                                          const ActionValueGradient& critics, const ActionPenalty* penalty,
                                          UpdateInfo& info) {
-  noise_.resize(action_dim_, obs.cols());
-  actor_rng_.FillNormal(noise_.data(), static_cast<int>(noise_.size()));
+  DrawPolicyNoise(obs);
   actor_loss_.Gradients(actor_, mode, obs, noise_, temperature_.value(), critics, penalty, info);
   actor_.Step(actor_loss_.workspace());
   // The entropy is that of the pre-update actor's samples, as in the released code.

@@ -17,6 +17,7 @@ namespace aprl {
 
 class SacAgent : public Agent {
  public:
+  float FitActorToPenalty(const ConstMatrixRef& observation, const ActionPenalty& penalty) override;
   Eigen::VectorXf SampleAction(const Eigen::VectorXf& observation) override;
   Eigen::VectorXf DeterministicAction(const Eigen::VectorXf& observation) override;
   int samples_per_update() const override { return utd() * batch_size(); }
@@ -53,6 +54,9 @@ class SacAgent : public Agent {
   ActorLoss actor_loss_;
 
  private:
+  // Fresh policy noise for the columns of obs in noise_.
+  void DrawPolicyNoise(const ConstMatrixRef& obs);
+
   MlpWorkspace act_workspace_;
   TanhGaussianSample act_sample_;
   Eigen::MatrixXf noise_;

@@ -239,8 +239,9 @@ void RealTimeTrainer::Absorb(const Transition& t) {
                         event);
     if (event.reset_networks) {
       agent_->Reinitialize();
-      snapshot_.Publish(agent_->actor());
       log_("step " + std::to_string(counters_.step + 1) + ": networks re-initialised");
+      FitToLimit(counters_.step + 1);
+      snapshot_.Publish(agent_->actor());
     }
     counters_.shrinks = soft_limit_.shrinks();
     counters_.resets = soft_limit_.resets();
@@ -249,6 +250,11 @@ void RealTimeTrainer::Absorb(const Transition& t) {
     missed_deadlines_ = t.missed_deadlines;
     ++counters_.step;
     if (t.fell) ++counters_.falls;
+    // The control thread acts with the initial policy until this fit is published.
+    if (counters_.step == config_.train.start_training) {
+      FitToLimit(counters_.step);
+      snapshot_.Publish(agent_->actor());
+    }
   }
   if (t.episode_end) {
     interval_.AddEpisode(t.episode_return, t.episode_length);
@@ -260,6 +266,12 @@ void RealTimeTrainer::Absorb(const Transition& t) {
   if (counters_.step % config_.train.checkpoint_every == 0 ||
       Now() - last_checkpoint_ >= config_.real.checkpoint_seconds)
     SaveCheckpoint();
+}
+
+void RealTimeTrainer::FitToLimit(int64_t step) {
+  const std::string fitted = FitPolicyToLimit(config_.limits, soft_limit_value_, step,
+                                              action_limits_, *agent_, buffer_, batch_);
+  if (!fitted.empty()) log_(fitted);
 }
 
 void RealTimeTrainer::Update() {

@@ -113,6 +113,9 @@ class RealTimeTrainer {
   // Whether the learning has begun and the updates are below real.max_updates_per_step.
   bool MayUpdate() const;
   void Absorb(const Transition& t);
+  // limits.fit_steps actor steps at the current A (run_action_limits.h) before a fresh policy acts (the
+  // log names `step`).
+  void FitToLimit(int64_t step);
   void Update();
   void EndInterval();
   void SaveCheckpoint();

@@ -1,5 +1,6 @@
 #include "aprl/train/run_action_limits.h"
 
+#include <cstdio>
 #include <limits>
 
 #include "aprl/robot/go1_constants.h"
@@ -35,6 +36,24 @@ double SurpriseSignal(const LimitsSettings& limits, const TrainSettings& train, 
     return t.fell ? surprise.RecentError(model, buffer) : 0.0;
   }
   return t.step >= train.start_training + limits.surprise_start ? *newest_error : 0.0;
+}
+
+std::string FitPolicyToLimit(const LimitsSettings& limits, double soft_limit, int64_t step,
+                             ActionLimits& action_limits, Agent& agent, ReplayBuffer& buffer,
+                             TransitionBatch& batch) {
+  const ActionPenalty* penalty = action_limits.Penalty(soft_limit);
+  if (penalty == nullptr || limits.fit_steps == 0 || buffer.size() == 0) return "";
+  float first = 0, last = 0;
+  for (int k = 0; k < limits.fit_steps; ++k) {
+    buffer.Sample(agent.batch_size(), &batch);
+    last = agent.FitActorToPenalty(batch.observation, *penalty);
+    if (k == 0) first = last;
+  }
+  char text[160];
+  std::snprintf(text, sizeof(text),
+                "step %lld: the policy fitted inside A = %.3f (%d actor steps; penalty %.3f -> %.3f)",
+                static_cast<long long>(step), soft_limit, limits.fit_steps, first, last);
+  return text;
 }
 
 }  // namespace aprl

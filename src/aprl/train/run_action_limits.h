@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
+#include "aprl/agent/agent.h"
 #include "aprl/agent/dynamics_model.h"
 #include "aprl/agent/replay_buffer.h"
 #include "aprl/limits/action_limits.h"
@@ -39,5 +41,12 @@ struct NewestTransition {
 double SurpriseSignal(const LimitsSettings& limits, const TrainSettings& train, const NewestTransition& t,
                       const DynamicsModel& model, const ReplayBuffer& buffer, DynamicsSurprise& surprise,
                       double* newest_error);
+
+// limits.fit_steps actor steps (Agent::FitActorToPenalty) at A = soft_limit on observations drawn from
+// `buffer` into `batch`, so that a fresh policy explores inside A; the log's line, empty when nothing was
+// fitted (a method without the soft penalty, an empty buffer, or 0 steps).
+std::string FitPolicyToLimit(const LimitsSettings& limits, double soft_limit, int64_t step,
+                             ActionLimits& action_limits, Agent& agent, ReplayBuffer& buffer,
+                             TransitionBatch& batch);
 
 }  // namespace aprl

@@ -139,6 +139,7 @@ void Trainer::Step() {
     if (safety_) safety_->critic.Reinitialize();
     log_("step " + std::to_string(counters_.step + 1) + ": networks re-initialised (calm for " +
          std::to_string(config_.limits.reset_interval) + " gradient steps)");
+    FitToLimit(counters_.step + 1);
   }
   counters_.shrinks = soft_limit_.shrinks();
   counters_.resets = soft_limit_.resets();
@@ -148,6 +149,7 @@ void Trainer::Step() {
   episode_return_ += result.reward;
   ++episode_length_;
   ++counters_.step;
+  if (counters_.step == config_.train.start_training) FitToLimit(counters_.step);
   if (fell || result.truncated || unstable) {
     interval_.AddEpisode(episode_return_, episode_length_);
     ++counters_.episodes;
@@ -158,6 +160,12 @@ void Trainer::Step() {
   } else {
     observation_ = result.observation;
   }
+}
+
+void Trainer::FitToLimit(int64_t step) {
+  const std::string fitted = FitPolicyToLimit(config_.limits, soft_limit_.value(), step,
+                                              action_limits_, *agent_, buffer_, batch_);
+  if (!fitted.empty()) log_(fitted);
 }
 
 void Trainer::Update(double soft_limit) {

@@ -75,6 +75,9 @@ class Trainer {
   Eigen::VectorXf ChooseAction(double soft_limit);
   // One agent update with the actor penalised at `soft_limit` (the step's A of Algorithm 1 line 8).
   void Update(double soft_limit);
+  // limits.fit_steps actor steps on the penalty at the current A before a fresh policy acts (the log
+  // names `step`).
+  void FitToLimit(int64_t step);
   void EndInterval();
   void SaveCheckpoint();
   // `environment` false skips the robot and task state (a checkpoint from another scene).
