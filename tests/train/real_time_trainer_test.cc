@@ -208,6 +208,8 @@ TEST(RealTimeTrainerTest, TheRemotesPauseHoldsCollectionAndTrainingGoesOnWithout
   EXPECT_EQ(t.trainer->timing().missed_deadlines, 0);
   EXPECT_THAT(log, ::testing::Contains(HasSubstr("paused by the remote at step")));
   EXPECT_THAT(log, ::testing::Contains(HasSubstr("collecting again")));
+  // the learner fitted the fresh policy inside A before its first snapshot went to the control thread
+  EXPECT_THAT(log, ::testing::Contains(HasSubstr("step 100: the policy fitted inside A = ")));
 }
 
 TEST(RealTimeTrainerTest, ALinkThatCannotHoldAnEpisodeStopsTheRunWithItsLoss) {
