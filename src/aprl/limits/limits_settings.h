@@ -68,11 +68,11 @@ struct LimitsSettings {
   int surprise_start = 1000;
   // Actor steps on the soft limit's penalty alone (with the entropy term, the critics not consulted) just
   // before a fresh policy first acts: at train.start_training and after each network reset. A fresh
-  // tanh-Gaussian policy spreads its samples over the whole range, far outside A; measured here, a third of
-  // its actions lie outside A over the first 1 000 steps of learning, and a quarter to a third of a
-  // run's falls come in those steps. 1 000 steps bring the penalty of the fresh actor's samples near 0 at
-  // DroQ's learning rate (3e-4; ~300 at CrossQ's 1e-3) and cost ~1 s. 0 = the policy acts as initialised
-  // (Algorithm 1 and the released code).
+  // tanh-Gaussian policy spreads its samples over the whole range, far outside A; measured here (CrossQ, 5
+  // runs), a third of the action dimensions lay outside A over the first 1 000 steps of learning, and 25–45 %
+  // of a run's falls came in those steps. 1 000 steps bring the penalty of the fresh actor's samples near 0
+  // at DroQ's learning rate (3e-4) as at CrossQ's (1e-3, where ~300 would do). 0 = the policy acts as
+  // initialised (Algorithm 1 and the released code).
   int fit_steps = 1000;
   int reset_interval = 800000;  // ∇_M: networks re-initialised when steps since the last shrink (or
                                 // reset) × utd exceed this; 0 = never. 800 000 / utd 20 = 40 000 calm
