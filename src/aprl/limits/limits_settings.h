@@ -71,8 +71,8 @@ struct LimitsSettings {
   // tanh-Gaussian policy spreads its samples over the whole range, far outside A; measured here (CrossQ, 5
   // runs), a third of the action dimensions lay outside A over the first 1 000 steps of learning, and 25–45 %
   // of a run's falls came in those steps. 1 000 steps bring the penalty of the fresh actor's samples near 0
-  // at DroQ's learning rate (3e-4) as at CrossQ's (1e-3, where ~300 would do). 0 = the policy acts as
-  // initialised (Algorithm 1 and the released code).
+  // at DroQ's learning rate (3e-4, the agent test's small actor) and at CrossQ's (1e-3: 49.7 → 0.28 in a
+  // training run). 0 = the policy acts as initialised (Algorithm 1 and the released code).
   int fit_steps = 1000;
   int reset_interval = 800000;  // ∇_M: networks re-initialised when steps since the last shrink (or
                                 // reset) × utd exceed this; 0 = never. 800 000 / utd 20 = 40 000 calm
