@@ -3,7 +3,9 @@
 
 Resolution: a foot on a height field touches every prism under it and MuJoCo 2.2.2 makes a contact for
 each, so the sample spacing sets the contact count and the step's cost: at 5 cm, 48 contacts on average
-under random targets (7 on flat ground) and 2.0x real time; at 10 cm, 4.1x (flat: 25.7x, same load).
+under random targets (7 on flat ground) and 2.0x real time; at 10 cm, 4.1x (flat: 25.7x, same load). One
+core, quiet, `robot_bench --scenario grass` (issue 18, 2026-12-23): 10 cm 68.5 control steps/s (up to 32
+contacts in a physics step), 20 cm 80.1 (28), 25 cm 112.7 (18), so the tiles are sampled every 25 cm.
 
 MuJoCo gives each geom one friction, so friction that varies across patches needs one geom per patch; each
 tile has its own height field so the bumps do not repeat. The tiles declare only their size and resolution:
@@ -14,7 +16,7 @@ MujocoGo1 fills the heights and the patch frictions from sim.terrain_seed when i
 X_RANGE = (-2, 18)   # m; the evaluation path runs along +x from the origin
 Y_RANGE = (-5, 5)    # m
 TILE = 1.0           # m, one friction patch
-POINTS = 11          # height samples per tile side (10 cm apart); tile borders share their samples
+POINTS = 5           # height samples per tile side (25 cm apart); tile borders share their samples
 MAX_HEIGHT = 0.04    # m, the highest bump (the field spans 0 to this)
 BASE = 0.5           # m of solid ground under a tile, so the reset's height search starts inside it
 # Contact like the feet's own (go1.xml), so only friction and shape differ from flat ground; priority 2

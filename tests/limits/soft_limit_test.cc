@@ -221,7 +221,7 @@ TEST(SoftLimitTest, SaveAndRestoreContinueIdentically) {
 TEST(SoftLimitTest, RestoreRefusesOtherLayouts) {
   SoftLimit limit(Small());
   std::vector<double> state = limit.SaveState();
-  EXPECT_EQ(state[0], 4.0);  // layout version first
+  EXPECT_EQ(state[0], 5.0);  // layout version first
   state[0] = 99;
   EXPECT_THROW(limit.RestoreState(state), InputError);
   state = limit.SaveState();
@@ -237,7 +237,7 @@ TEST(SoftLimitTest, ACheckpointOfLayoutOneStillLoadsWithoutSurpriseStatistics) {
   EXPECT_EQ(limit.counter(), 3);
   EXPECT_EQ(limit.growth_start(), 0.25);
   EXPECT_EQ(limit.shrinks(), 4);
-  EXPECT_EQ(limit.SaveState(), (std::vector<double>{4, 3, 0.25, 0, 0, 4, 1, 0, 0, 0, 0, 0, 0}));
+  EXPECT_EQ(limit.SaveState(), (std::vector<double>{5, 3, 0.25, 0, 0, 4, 1, 0, 0, 0, 0, 0, 0, 0}));
   EXPECT_THROW(limit.RestoreState({1, 3, 0.25, 0, 0, 4, 1, 0, 0, 0}), InputError);  // layout 1 has 7 values
 }
 
@@ -245,17 +245,50 @@ TEST(SoftLimitTest, ACheckpointOfLayoutTwoLoadsWithTheScheduleAtItsStart) {
   SoftLimit limit(Small());
   // Layout 2: the surprise statistics, but no schedule step j or dip (before recovery_steps).
   limit.RestoreState({2, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7});
-  EXPECT_EQ(limit.SaveState(), (std::vector<double>{4, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 0, 0}));
+  EXPECT_EQ(limit.SaveState(), (std::vector<double>{5, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 0, 0, 0}));
   EXPECT_THROW(limit.RestoreState({2, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 0}), InputError);
-  EXPECT_THROW(limit.RestoreState({4, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 1.5, 0}), InputError);  // dip > 1
+  EXPECT_THROW(limit.RestoreState({5, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 1.5, 0, 0}), InputError);  // dip > 1
 }
 
 TEST(SoftLimitTest, ACheckpointOfLayoutThreeLoadsWithoutARecentSurpriseLevel) {
   SoftLimit limit(Small());
   // Layout 3: j and the dip, but not the recent level of level_shift.
   limit.RestoreState({3, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 9, 0.1});
-  EXPECT_EQ(limit.SaveState(), (std::vector<double>{4, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 9, 0.1, 0}));
+  EXPECT_EQ(limit.SaveState(), (std::vector<double>{5, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 9, 0.1, 0, 0}));
   EXPECT_THROW(limit.RestoreState({3, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 9, 0.1, 0}), InputError);
+}
+
+TEST(SoftLimitTest, ACheckpointOfLayoutFourLoadsWithoutTheStepsSinceAFall) {
+  SoftLimit limit(Small());
+  // Layout 4: everything but the steps since the last fall of calm_growth.
+  limit.RestoreState({4, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 9, 0.1, 0.3});
+  EXPECT_EQ(limit.SaveState(), (std::vector<double>{5, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 9, 0.1, 0.3, 0}));
+  EXPECT_THROW(limit.RestoreState({4, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 9, 0.1, 0.3, 0}), InputError);
+  EXPECT_THROW(limit.RestoreState({5, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 9, 0.1, 0.3, -1}), InputError);
+}
+
+// calm_growth 3 after 2 steps without a fall: the schedule (0.2 + 0.05·j) moves 3 steps per calm step, one
+// on the first steps after a fall.
+TEST(SoftLimitTest, CalmGrowthSpeedsTheScheduleWhileTheRobotDoesNotFall) {
+  LimitsSettings s = Small();
+  s.growth_steps = 8;
+  s.recovery_steps = 2;
+  s.shrink_threshold = 100;  // no shrinks: only the schedule moves
+  s.calm_growth = 3;
+  s.calm_steps = 2;
+  SoftLimit limit(s);
+  EXPECT_NEAR(limit.Observe(kCalm, false, 1).soft_limit, 0.25, 1e-15);  // 1 step since the start: j = 1
+  EXPECT_NEAR(limit.Observe(kCalm, false, 1).soft_limit, 0.40, 1e-15);  // 2 calm steps: j = 4
+  EXPECT_NEAR(limit.Observe(kCalm, true, 1).soft_limit, 0.45, 1e-15);   // a fall: j = 5
+  EXPECT_EQ(limit.steps_since_fall(), 0);
+  EXPECT_NEAR(limit.Observe(kCalm, false, 1).soft_limit, 0.50, 1e-15);  // 1 step after it: j = 6
+  EXPECT_NEAR(limit.Observe(kCalm, false, 1).soft_limit, 0.60, 1e-15);  // calm again: j = 9, A_end
+  EXPECT_EQ(limit.schedule_steps(), 9);
+  // non_adaptive keeps the fixed schedule
+  s.adaptive = false;
+  SoftLimit fixed(s);
+  for (int i = 0; i < 4; ++i) fixed.Observe(kCalm, false, 1);
+  EXPECT_EQ(fixed.schedule_steps(), 4);
 }
 
 // level_shift 1.5: a doubled surprise level shrinks A once, however long it lasts; a single surprising step
@@ -400,6 +433,13 @@ TEST(SoftLimitTest, RejectsSettingsOutOfRange) {
   s = Small();
   s.level_shift = 1.0;  // a level never exceeds itself × 1: 0 or above 1
   EXPECT_THROW(SoftLimit{s}, std::invalid_argument);
+  s = Small();
+  s.calm_growth = 0.5;
+  EXPECT_THROW(SoftLimit{s}, std::invalid_argument);
+  s.calm_growth = 2;  // Small() has no schedule to speed (recovery_steps 0)
+  EXPECT_THROW(SoftLimit{s}, std::invalid_argument);
+  s.recovery_steps = 1;
+  EXPECT_NO_THROW(SoftLimit{s});
 }
 
 TEST(SoftLimitTest, DefaultsFollowReleasedSchedule) {

@@ -46,6 +46,12 @@ struct LimitsSettings {
   // Screened on seeds 5–7 (docs/results/README.md): R = 5 000 against 0, eval velocity 0.777 against 0.742
   // m/s, 0.3 m/s reached at step 11 000 against 16 000, falls 70 against 64.
   int recovery_steps = 5000;
+  // Growth tied to competence (issue 16's candidate; with recovery_steps > 0 and adaptive): while the robot
+  // has not fallen for calm_steps environment steps, the schedule S(j) advances calm_growth steps per step
+  // instead of one, so the limit grows faster while the policy keeps the robot up. 1 = the fixed schedule
+  // of Algorithm 1 and the released code. non_adaptive (adaptive false) keeps the fixed schedule.
+  double calm_growth = 1.0;
+  int calm_steps = 500;
   // Whether a fall's own transition may shrink A ("newest" signal). A fall is always surprising, so with false
   // only the surprises the robot survives shrink the limit. Issue 16's candidate; true = Algorithm 1.
   bool shrink_at_falls = true;

@@ -11,19 +11,21 @@ namespace aprl {
 namespace {
 
 // Bumped whenever SaveState's layout changes, so an old checkpoint is refused instead of misread.
-constexpr double kStateLayoutVersion = 4;
-constexpr size_t kStateSize = 13;
-// Older layouts still load: 3 (before level_shift) lacks the recent surprise level; 2 (before
+constexpr double kStateLayoutVersion = 5;
+constexpr size_t kStateSize = 14;
+// Older layouts still load: 4 (before calm_growth) lacks the steps since the last fall (they start at 0,
+// which delays a faster schedule by calm_steps at most); 3 (before level_shift) lacks the recent surprise level; 2 (before
 // recovery_steps) also lacks j and the dip (they start at 0, which only recovery_steps reads, and a folder
 // of that age runs without it); 1 (before threshold_z) also lacks the three surprise statistics before them.
+constexpr size_t kStateSizeV4 = 13;
 constexpr size_t kStateSizeV3 = 12;
 constexpr size_t kStateSizeV2 = 10;
 constexpr size_t kStateSizeV1 = 7;
 constexpr double kEmaFactor = 0.5;  // weight of the newest error in the released code's EMA
 
 // The linear growth of Algorithm 1 lines 7–8: `from` after 0 steps, `to` after n steps and beyond.
-double Ramp(double from, double to, int64_t steps, int n) {
-  const double alpha = std::clamp(static_cast<double>(steps) / n, 0.0, 1.0);
+double Ramp(double from, double to, double steps, int n) {
+  const double alpha = std::clamp(steps / n, 0.0, 1.0);
   return alpha * to + (1.0 - alpha) * from;
 }
 
@@ -42,6 +44,11 @@ SoftLimit::SoftLimit(const LimitsSettings& settings) : settings_(settings), grow
   Require(settings.reset_interval >= 0, "reset_interval must be at least 0");
   Require(settings.shrink_cooldown >= 0, "shrink_cooldown must be at least 0");
   Require(settings.recovery_steps >= 0, "recovery_steps must be at least 0");
+  Require(settings.calm_growth >= 1, "calm_growth must be at least 1");
+  Require(settings.calm_growth == 1 || settings.recovery_steps > 0,
+          "calm_growth above 1 speeds the growth schedule, which only recovery_steps > 0 follows: set "
+          "limits.recovery_steps > 0 or limits.calm_growth = 1");
+  Require(settings.calm_steps >= 0, "calm_steps must be at least 0");
   Require(settings.threshold_z >= 0, "threshold_z must be at least 0");
   Require(settings.threshold_halflife >= 1, "threshold_halflife must be at least 1");
   Require(settings.level_shift == 0 || settings.level_shift > 1, "level_shift must be 0 (off) or above 1");
@@ -54,7 +61,7 @@ SoftLimit::SoftLimit(const LimitsSettings& settings) : settings_(settings), grow
 
 double SoftLimit::LimitAt(int64_t i) const {
   if (settings_.recovery_steps > 0) return Schedule() - OpenDip(i);
-  return Ramp(growth_start_, settings_.end, i, settings_.growth_steps);
+  return Ramp(growth_start_, settings_.end, static_cast<double>(i), settings_.growth_steps);
 }
 
 double SoftLimit::Schedule() const {
@@ -114,7 +121,9 @@ void SoftLimit::Shrink(double current) {
 SoftLimitEvent SoftLimit::Observe(double dynamics_error, bool fell, int updates_per_step) {
   SoftLimitEvent event;
   ++counter_;
-  ++schedule_steps_;
+  steps_since_fall_ = fell ? 0 : steps_since_fall_ + 1;
+  const bool calm = settings_.adaptive && steps_since_fall_ >= settings_.calm_steps;
+  schedule_steps_ += calm ? settings_.calm_growth : 1.0;
   event.soft_limit = LimitAt(counter_);
   event.threshold = Threshold();
   if (settings_.adaptive) {
@@ -162,9 +171,10 @@ std::vector<double> SoftLimit::SaveState() const {
           log_mean_,
           log_variance_,
           static_cast<double>(log_count_),
-          static_cast<double>(schedule_steps_),
+          schedule_steps_,
           dip_,
-          recent_level_};
+          recent_level_,
+          static_cast<double>(steps_since_fall_)};
 }
 
 void SoftLimit::RestoreState(const std::vector<double>& state) {
@@ -172,8 +182,10 @@ void SoftLimit::RestoreState(const std::vector<double>& state) {
   const size_t expected = version == 1   ? kStateSizeV1
                           : version == 2 ? kStateSizeV2
                           : version == 3 ? kStateSizeV3
+                          : version == 4 ? kStateSizeV4
                                          : kStateSize;
-  if (state.empty() || (version != 1 && version != 2 && version != 3 && version != kStateLayoutVersion)) {
+  if (state.empty() || (version != 1 && version != 2 && version != 3 && version != 4 &&
+                        version != kStateLayoutVersion)) {
     throw InputError("soft limit state has layout version " +
                      (state.empty() ? std::string("(none)") : std::to_string(state[0])) + ", expected " +
                      std::to_string(static_cast<int>(kStateLayoutVersion)) +
@@ -187,7 +199,7 @@ void SoftLimit::RestoreState(const std::vector<double>& state) {
   auto at = [&](size_t k) { return k < state.size() ? state[k] : 0.0; };
   const double growth_start = state[2];
   if (!(state[1] >= 0) || !(growth_start >= 0 && growth_start <= 1) || !(state[5] >= 0) || !(state[6] >= 0) ||
-      !(at(8) >= 0) || !(at(9) >= 0) || !(at(10) >= 0) || !(at(11) >= 0 && at(11) <= 1)) {
+      !(at(8) >= 0) || !(at(9) >= 0) || !(at(10) >= 0) || !(at(11) >= 0 && at(11) <= 1) || !(at(13) >= 0)) {
     throw InputError("soft limit state holds values out of range; the checkpoint is damaged");
   }
   counter_ = static_cast<int64_t>(state[1]);
@@ -199,9 +211,10 @@ void SoftLimit::RestoreState(const std::vector<double>& state) {
   log_mean_ = at(7);
   log_variance_ = at(8);
   log_count_ = static_cast<int64_t>(at(9));
-  schedule_steps_ = static_cast<int64_t>(at(10));
+  schedule_steps_ = at(10);
   dip_ = at(11);
   recent_level_ = at(12);
+  steps_since_fall_ = static_cast<int64_t>(at(13));
 }
 
 }  // namespace aprl

@@ -34,6 +34,8 @@ struct SoftLimitEvent {
 // With recovery_steps R > 0, line 8 becomes A_curr ← S(j) − d·(1 − clip(i / R, 0, 1)), S(j) the schedule
 // α(j)·A_end + (1 − α(j))·A_start at j steps since the run began (never reset), d the dip: a shrink sets
 // d ← S(j) − A_i (A_i as in step 4), a reset keeps the dip still open (d ← d·(1 − clip(i / R)), A unchanged).
+// With calm_growth g > 1 (and adaptive), j advances by g instead of 1 on a step that ends calm_steps or more
+// steps after the last fall: the schedule grows faster while the policy keeps the robot up.
 // The updates never change i, so deciding the reset (step 5) before them gives the paper's answer; the
 // caller re-initialises the networks after this step's updates, where line 20 stands.
 // The "ema_at_falls" signal (the released code, spec §6.8) replaces step 4: only when the step ended in a
@@ -58,7 +60,8 @@ class SoftLimit {
   int64_t resets() const { return resets_; }
   int64_t counter() const { return counter_; }                // i
   double growth_start() const { return growth_start_; }       // A_i
-  int64_t schedule_steps() const { return schedule_steps_; }  // j, for recovery_steps
+  double schedule_steps() const { return schedule_steps_; }  // j, for recovery_steps
+  int64_t steps_since_fall() const { return steps_since_fall_; }
   // The released code's EMA; meaningful only while ema_set().
   double ema() const { return ema_; }
   bool ema_set() const { return ema_set_; }
@@ -87,7 +90,8 @@ class SoftLimit {
   LimitsSettings settings_;
   int64_t counter_ = 0;         // i of Algorithm 1: steps since the growth (re)started
   double growth_start_;         // A_i
-  int64_t schedule_steps_ = 0;  // j: steps since the run began (recovery_steps)
+  double schedule_steps_ = 0;    // j: steps since the run began (recovery_steps), faster while calm
+  int64_t steps_since_fall_ = 0;  // for calm_growth
   double dip_ = 0;              // d: depth below the schedule at the last shrink (recovery_steps)
   double ema_ = 0;              // released code's EMA of the error at falls
   bool ema_set_ = false;

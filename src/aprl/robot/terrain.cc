@@ -12,8 +12,8 @@ namespace {
 
 constexpr std::string_view kFieldPrefix = "terrain_";
 constexpr std::string_view kPatchPrefix = "terrain_patch_";
-// Two octaves of value noise: tussocks about half a metre apart with finer unevenness on top (no finer
-// than the scene's 10 cm samples can show).
+// Two octaves of value noise: tussocks about half a metre apart with finer unevenness on top. The scene
+// samples it every 25 cm (tools/make_grass_scene.py), so the finer octave shows as irregular sample heights.
 constexpr double kCoarseCell = 0.5, kFineCell = 0.3;  // m
 constexpr double kCoarseShare = 0.65;
 constexpr double kEdgeFade = 0.5;  // m

@@ -157,6 +157,11 @@ void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
   s.AddInt("limits.recovery_steps", &c.recovery_steps, 0, std::numeric_limits<int>::max(),
            "R, steps over which A climbs back to the growth schedule after a shrink; 0 = Algorithm 1 (a "
            "fresh N-step ramp from the shrunk value)");
+  s.AddDouble("limits.calm_growth", &c.calm_growth, 1.0, 1000.0,
+              "schedule steps per environment step while the robot has not fallen for calm_steps steps "
+              "(adaptive, recovery_steps > 0); 1 = the fixed schedule");
+  s.AddInt("limits.calm_steps", &c.calm_steps, 0, std::numeric_limits<int>::max(),
+           "environment steps without a fall before the schedule grows calm_growth times faster");
   s.AddBool("limits.shrink_at_falls", &c.shrink_at_falls,
             "whether a fall's own transition may shrink the limit; true = Algorithm 1");
   s.AddDouble("limits.threshold_z", &c.threshold_z, 0.0, 100.0,
