@@ -49,7 +49,9 @@ struct LimitsSettings {
   // Growth tied to competence (issue 16's candidate; with recovery_steps > 0 and adaptive): while the robot
   // has not fallen for calm_steps environment steps, the schedule S(j) advances calm_growth steps per step
   // instead of one, so the limit grows faster while the policy keeps the robot up. 1 = the fixed schedule
-  // of Algorithm 1 and the released code. non_adaptive (adaptive false) keeps the fixed schedule.
+  // of Algorithm 1 and the released code. non_adaptive (adaptive false) keeps the fixed schedule. Screened
+  // on seeds 5–7 (docs/results/README.md): g = 3 and 6 fell 59 and 65 times against 48 and reached 0.3 m/s
+  // no sooner (10 333 and 9 667 steps against 9 333), so it stays off.
   double calm_growth = 1.0;
   int calm_steps = 500;
   // Whether a fall's own transition may shrink A ("newest" signal). A fall is always surprising, so with false
