@@ -247,7 +247,8 @@ TEST(SoftLimitTest, ACheckpointOfLayoutTwoLoadsWithTheScheduleAtItsStart) {
   limit.RestoreState({2, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7});
   EXPECT_EQ(limit.SaveState(), (std::vector<double>{5, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 0, 0, 0}));
   EXPECT_THROW(limit.RestoreState({2, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 0}), InputError);
-  EXPECT_THROW(limit.RestoreState({5, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 1.5, 0, 0}), InputError);  // dip > 1
+  EXPECT_THROW(limit.RestoreState({5, 3, 0.25, 0, 0, 4, 1, 0.5, 0.25, 7, 0, 1.5, 0, 0}),
+               InputError);  // dip > 1
 }
 
 TEST(SoftLimitTest, ACheckpointOfLayoutThreeLoadsWithoutARecentSurpriseLevel) {

@@ -14,9 +14,10 @@ namespace {
 constexpr double kStateLayoutVersion = 5;
 constexpr size_t kStateSize = 14;
 // Older layouts still load: 4 (before calm_growth) lacks the steps since the last fall (they start at 0,
-// which delays a faster schedule by calm_steps at most); 3 (before level_shift) lacks the recent surprise level; 2 (before
-// recovery_steps) also lacks j and the dip (they start at 0, which only recovery_steps reads, and a folder
-// of that age runs without it); 1 (before threshold_z) also lacks the three surprise statistics before them.
+// which delays a faster schedule by calm_steps at most); 3 (before level_shift) also lacks the recent
+// surprise level; 2 (before recovery_steps) also lacks j and the dip (they start at 0, which only
+// recovery_steps reads, and a folder of that age runs without it); 1 (before threshold_z) also lacks the
+// three surprise statistics before them.
 constexpr size_t kStateSizeV4 = 13;
 constexpr size_t kStateSizeV3 = 12;
 constexpr size_t kStateSizeV2 = 10;

@@ -58,10 +58,10 @@ class SoftLimit {
 
   int64_t shrinks() const { return shrinks_; }
   int64_t resets() const { return resets_; }
-  int64_t counter() const { return counter_; }                // i
-  double growth_start() const { return growth_start_; }       // A_i
+  int64_t counter() const { return counter_; }               // i
+  double growth_start() const { return growth_start_; }      // A_i
   double schedule_steps() const { return schedule_steps_; }  // j, for recovery_steps
-  int64_t steps_since_fall() const { return steps_since_fall_; }
+  int64_t steps_since_fall() const { return steps_since_fall_; }  // for calm_growth
   // The released code's EMA; meaningful only while ema_set().
   double ema() const { return ema_; }
   bool ema_set() const { return ema_set_; }
@@ -88,12 +88,12 @@ class SoftLimit {
   void Shrink(double current);
 
   LimitsSettings settings_;
-  int64_t counter_ = 0;         // i of Algorithm 1: steps since the growth (re)started
-  double growth_start_;         // A_i
-  double schedule_steps_ = 0;    // j: steps since the run began (recovery_steps), faster while calm
+  int64_t counter_ = 0;           // i of Algorithm 1: steps since the growth (re)started
+  double growth_start_;           // A_i
+  double schedule_steps_ = 0;     // j: steps since the run began (recovery_steps), faster while calm
   int64_t steps_since_fall_ = 0;  // for calm_growth
-  double dip_ = 0;              // d: depth below the schedule at the last shrink (recovery_steps)
-  double ema_ = 0;              // released code's EMA of the error at falls
+  double dip_ = 0;                // d: depth below the schedule at the last shrink (recovery_steps)
+  double ema_ = 0;                // released code's EMA of the error at falls
   bool ema_set_ = false;
   int64_t shrinks_ = 0, resets_ = 0;
   // Running mean and variance of log-surprise for threshold_z, and how many steps they hold.
