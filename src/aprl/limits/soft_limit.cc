@@ -1,6 +1,7 @@
 #include "aprl/limits/soft_limit.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -10,18 +11,15 @@
 namespace aprl {
 namespace {
 
-// Bumped whenever SaveState's layout changes, so an old checkpoint is refused instead of misread.
-constexpr double kStateLayoutVersion = 5;
-constexpr size_t kStateSize = 14;
+// How many values SaveState writes in each layout, by layout version (index 0 unused). A change of the
+// layout appends its size, so the version is bumped and an old checkpoint is refused instead of misread.
 // Older layouts still load: 4 (before calm_growth) lacks the steps since the last fall (they start at 0,
 // which delays a faster schedule by calm_steps at most); 3 (before level_shift) also lacks the recent
 // surprise level; 2 (before recovery_steps) also lacks j and the dip (they start at 0, which only
 // recovery_steps reads, and a folder of that age runs without it); 1 (before threshold_z) also lacks the
 // three surprise statistics before them.
-constexpr size_t kStateSizeV4 = 13;
-constexpr size_t kStateSizeV3 = 12;
-constexpr size_t kStateSizeV2 = 10;
-constexpr size_t kStateSizeV1 = 7;
+constexpr std::array<size_t, 6> kStateSizes = {0, 7, 10, 12, 13, 14};
+constexpr double kStateLayoutVersion = kStateSizes.size() - 1;
 constexpr double kEmaFactor = 0.5;  // weight of the newest error in the released code's EMA
 
 // The linear growth of Algorithm 1 lines 7–8: `from` after 0 steps, `to` after n steps and beyond.
@@ -180,18 +178,13 @@ std::vector<double> SoftLimit::SaveState() const {
 
 void SoftLimit::RestoreState(const std::vector<double>& state) {
   const double version = state.empty() ? 0 : state[0];
-  const size_t expected = version == 1   ? kStateSizeV1
-                          : version == 2 ? kStateSizeV2
-                          : version == 3 ? kStateSizeV3
-                          : version == 4 ? kStateSizeV4
-                                         : kStateSize;
-  if (state.empty() || (version != 1 && version != 2 && version != 3 && version != 4 &&
-                        version != kStateLayoutVersion)) {
+  if (!(version >= 1 && version <= kStateLayoutVersion && version == std::floor(version))) {
     throw InputError("soft limit state has layout version " +
                      (state.empty() ? std::string("(none)") : std::to_string(state[0])) + ", expected " +
                      std::to_string(static_cast<int>(kStateLayoutVersion)) +
                      "; the checkpoint was written by another version of aprl");
   }
+  const size_t expected = kStateSizes[static_cast<size_t>(version)];
   if (state.size() != expected) {
     throw InputError("soft limit state has " + std::to_string(state.size()) + " values, expected " +
                      std::to_string(expected) + "; the checkpoint is damaged");
