@@ -81,6 +81,31 @@ TEST(ScenarioCommandsTest, EvalWritesTheProtocolsResultPerScenario) {
   EXPECT_THAT(unknown.err, HasSubstr("frozen_joint, grass, mattress, ramp"));
 }
 
+TEST(ScenarioCommandsTest, EvalOfACheckpointUsesThatStepsPolicyAndLeavesTheRunsFileAlone) {
+  const fs::path dir = TinyRun("eval_checkpoint_run");  // checkpoints at steps 60 and 120
+  const auto eval = [&](const std::string& extra) {
+    const CommandRun run = RunAprl("eval --json --run " + dir.string() + extra);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return run.exit_code == 0 ? nlohmann::json::parse(run.out) : nlohmann::json();
+  };
+  const nlohmann::json final_policy = eval("");
+  const nlohmann::json written = ReadJson(dir / "eval" / "flat.json");
+  // The last checkpoint holds the final policy; the one 60 steps earlier, 20 steps into learning, another.
+  EXPECT_EQ(eval(" --checkpoint 120"), final_policy);
+  const nlohmann::json early = eval(" --checkpoint 60");
+  EXPECT_NE(early.at("forward_velocity_mps"), final_policy.at("forward_velocity_mps"));
+  EXPECT_EQ(ReadJson(dir / "eval" / "flat.json"), written);
+
+  const CommandRun missing = RunAprl("eval --run " + dir.string() + " --checkpoint 61");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.err, HasSubstr("no checkpoint at step 61; it holds steps 60, 120"));
+  // A damaged checkpoint is named, not evaluated.
+  std::ofstream(dir / "checkpoints" / "step_0000000060" / "agent.safetensors", std::ios::app) << "x";
+  const CommandRun damaged = RunAprl("eval --run " + dir.string() + " --checkpoint 60");
+  EXPECT_EQ(damaged.exit_code, 2);
+  EXPECT_THAT(damaged.err, HasSubstr("agent.safetensors"));
+}
+
 TEST(ScenarioCommandsTest, FinetuneContinuesInANewFolderAndLeavesTheOriginalUntouched) {
   const fs::path dir = TinyRun("finetune_source");
   const fs::path out = fs::path(::testing::TempDir()) / "finetune_grass";
