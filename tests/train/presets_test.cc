@@ -43,7 +43,9 @@ TEST(PresetsTest, APRLWaitsAfterAShrinkAndAprlPaperIsAlgorithmOneAsWritten) {
   const Config paper = Preset("aprl_paper");
   EXPECT_EQ(paper.limits.shrink_cooldown, 0);
   EXPECT_EQ(paper.limits.recovery_steps, 0);
+  EXPECT_EQ(paper.limits.level_shift, 0.0);
   EXPECT_GT(Preset("aprl").limits.recovery_steps, 0);
+  EXPECT_GT(Preset("aprl").limits.level_shift, 1.0);
   // The fit of a fresh policy inside A belongs to every soft-limit method, not to one surprise rule.
   EXPECT_GT(Preset("aprl").limits.fit_steps, 0);
   EXPECT_EQ(Preset("non_adaptive").limits.fit_steps, Preset("aprl").limits.fit_steps);
@@ -51,6 +53,7 @@ TEST(PresetsTest, APRLWaitsAfterAShrinkAndAprlPaperIsAlgorithmOneAsWritten) {
   Config same = paper;
   same.limits.shrink_cooldown = Preset("aprl").limits.shrink_cooldown;
   same.limits.recovery_steps = Preset("aprl").limits.recovery_steps;
+  same.limits.level_shift = Preset("aprl").limits.level_shift;
   EXPECT_EQ(ConfigToToml(same), ConfigToToml(Preset("aprl")));
 }
 
@@ -74,6 +77,7 @@ TEST(PresetsTest, ReferenceIsTheReleasedCode) {
   EXPECT_EQ(c.limits.recovery_steps, 0);
   EXPECT_EQ(c.reward.lateral_weight, 0.0);
   EXPECT_EQ(c.limits.fit_steps, 0);  // its fresh policy acts as initialised
+  EXPECT_EQ(c.limits.level_shift, 0.0);
 }
 
 }  // namespace

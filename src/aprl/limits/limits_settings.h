@@ -67,8 +67,10 @@ struct LimitsSettings {
   // A shrinks when the recent geometric mean of the surprise (exponential moving, half-life level_halflife
   // steps) reaches level_shift × its long-run one (half-life threshold_halflife, once that many steps have
   // counted); the long-run level then takes the recent one, so that one shift shrinks once. Measured
-  // (issue 16): a frozen thigh doubles the surprise's median while its p99 stays far below Δ_M. 0 = off.
-  double level_shift = 0.0;
+  // (issue 16): a frozen thigh doubles the surprise's median while its p99 stays far below Δ_M. 0 = off
+  // (Algorithm 1). 1.5 is the default since a replication on fresh seeds 16–23 (docs/results/README.md): it
+  // shrank at 8 of 8 frozen-joint onsets (Δ_M alone: 0 of 8) and fell and walked no worse on flat ground.
+  double level_shift = 1.5;
   int level_halflife = 100;
   // Environment steps of training (after train.start_training) before a surprise may shrink the limit: the
   // dynamics model's error only measures familiarity once it has learned the robot (measured here: the
