@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """The default rule against limits.level_shift=1.5 (CrossQ aprl with the fit) over every fitted seed banked:
 0-4 (the grid), 5-7 (the screen) and 8-15 (runs/), with the frozen-joint and ramp fine-tunes where run."""
-import csv
 import json
-import math
 import pathlib
 import statistics
+import sys
 
 results = pathlib.Path(__file__).parent.parent
+sys.path.insert(0, str(results))
+from run_stats import STANDING, final_velocity, finetune, mean_se, shrinks  # noqa: E402
 ARMS = {
     "default": [results / "fit_grid/runs" / f"aprl_s{s}" for s in range(5)] +
                [results / "fit/runs" / f"fit_s{s}" for s in range(5, 8)] +
@@ -16,33 +17,6 @@ ARMS = {
                        [results / "level_fit/screen_runs" / f"level_s{s}" for s in range(5, 8)] +
                        [results / "seeds16/runs" / f"level_s{s}" for s in range(8, 16)],
 }
-STANDING = 0.3  # m/s: an evaluation below this is a policy that does not walk
-
-
-def mean_se(xs, digits=3):
-    se = statistics.stdev(xs) / math.sqrt(len(xs)) if len(xs) > 1 else 0.0
-    return f"{statistics.mean(xs):.{digits}f} ± {se:.{digits}f}"
-
-
-def final_velocity(run):
-    """The report's final velocity: the mean training velocity over the last 10 % of the steps."""
-    rows = list(csv.DictReader(open(run / "metrics.csv")))
-    last = int(rows[-1]["step"])
-    return statistics.mean(float(r["forward_velocity"]) for r in rows if int(r["step"]) > 0.9 * last)
-
-
-def shrinks(run, start=0, end=10**9):
-    return [r for r in csv.DictReader(open(run / "shrinks.csv")) if start < int(r["step"]) <= end]
-
-
-def finetune(run, scenario):
-    ft = run.parent / f"{run.name}_ft_{scenario}"
-    if not (ft / "summary.json").exists():
-        return None
-    v = lambda name: json.load(open(ft / "eval" / f"{name}.json"))["forward_velocity_mps"]["mean"]
-    return v(scenario + "_before"), v(scenario), len(shrinks(ft, 40000, 40500))
-
-
 def print_table(arms):
     print("| rule | seeds | eval velocity (m/s) | seeds below 0.3 m/s | falls | final training velocity | shrinks "
           "(below Δ_M) | frozen joint before → after (faster) | shrinks in its first 500 steps | ramp before → after "

@@ -3,32 +3,29 @@
 `aprl eval --run R --checkpoint 35000 --json`): the rule written before it (docs/results/README.md, "The
 level-shift rule replicated on fresh seeds"), then the table over every fitted seed, 0-23."""
 import json
-import math
 import pathlib
 import statistics
 import sys
 
 here = pathlib.Path(__file__).parent
-sys.path.insert(0, str(here.parent / "seeds16"))
-import table as seeds16  # noqa: E402  (the 16-seed table's runs and helpers)
+sys.path[:0] = [str(here.parent), str(here.parent / "seeds16")]
+import table as seeds16  # noqa: E402  (the 16-seed table's runs)
+from run_stats import STANDING, final_velocity, finetune, se  # noqa: E402
 
 FRESH = range(16, 24)
 NAMES = {"default": "aprl", "level_shift 1.5": "level"}
 
 
-def se(xs):
-    return statistics.stdev(xs) / math.sqrt(len(xs))
-
-
 def arm(name):
     runs = [here / "runs" / f"{NAMES[name]}_s{s}" for s in FRESH]
-    final = [json.load(open(r / "summary.json"))["eval"]["forward_velocity_mps"]["mean"] for r in runs]
+    summaries = [json.load(open(r / "summary.json")) for r in runs]
+    final = [s["eval"]["forward_velocity_mps"]["mean"] for s in summaries]
     snap = [json.load(open(here / "snapshots_35000" / f"{r.name}.json"))["forward_velocity_mps"]["mean"]
             for r in runs]
-    frozen = [seeds16.finetune(r, "frozen_joint") for r in runs]
-    return {"falls": [json.load(open(r / "summary.json"))["falls"] for r in runs],
-            "train": [seeds16.final_velocity(r) for r in runs],
-            "lost": sum(v < seeds16.STANDING for v in final + snap),
+    frozen = [finetune(r, "frozen_joint") for r in runs]
+    return {"falls": [s["falls"] for s in summaries],
+            "train": [final_velocity(r) for r in runs],
+            "lost": sum(v < STANDING for v in final + snap),
             "both": [(a + b) / 2 for a, b in zip(final, snap)],
             "before": statistics.mean(f[0] for f in frozen), "after": statistics.mean(f[1] for f in frozen),
             "onset": sum(f[2] > 0 for f in frozen)}

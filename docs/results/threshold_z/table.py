@@ -2,11 +2,14 @@
 """limits.threshold_z = 4.5 against the default rule and non_adaptive, per learner, on the same seeds."""
 import csv
 import json
-import math
 import pathlib
 import statistics
+import sys
 
 results = pathlib.Path(__file__).parent.parent
+sys.path.insert(0, str(results))
+from run_stats import final_velocity, finetune, mean_se  # noqa: E402
+
 z_runs = results / "threshold_z/runs"
 ROWS = [
     ("CrossQ", "aprl (default)", [results / "fit_grid/runs" / f"aprl_s{s}" for s in range(5)]),
@@ -18,29 +21,9 @@ ROWS = [
 ]
 
 
-def mean_se(xs, digits=3):
-    se = statistics.stdev(xs) / math.sqrt(len(xs)) if len(xs) > 1 else 0.0
-    return f"{statistics.mean(xs):.{digits}f} ± {se:.{digits}f}"
-
-
-def final_velocity(run):
-    """The report's final velocity: the mean training velocity over the last 10 % of the steps."""
-    rows = list(csv.DictReader(open(run / "metrics.csv")))
-    last = int(rows[-1]["step"])
-    return statistics.mean(float(r["forward_velocity"]) for r in rows if int(r["step"]) > 0.9 * last)
-
-
 def mean_limit(run, start=6000):
     return statistics.mean(float(r["soft_limit"]) for r in csv.DictReader(open(run / "limits.csv"))
                            if int(r["step"]) > start)
-
-
-def frozen_joint(run):
-    ft = run.parent / f"{run.name}_ft_frozen_joint"
-    if not (ft / "summary.json").exists():
-        return None
-    v = lambda name: json.load(open(ft / "eval" / f"{name}.json"))["forward_velocity_mps"]["mean"]
-    return v("frozen_joint_before"), v("frozen_joint")
 
 
 print("| learner | rule | seeds | eval velocity (m/s) | falls | final training velocity | shrinks | mean A after step 6 000 "
@@ -51,7 +34,7 @@ for learner, rule, runs in ROWS:
     if not runs:
         continue
     s = [json.load(open(r / "summary.json")) for r in runs]
-    fj = [f for f in map(frozen_joint, runs) if f]
+    fj = [f for f in (finetune(r, "frozen_joint") for r in runs) if f]
     fj_cell = (f"{statistics.mean(f[0] for f in fj):.3f} → {statistics.mean(f[1] for f in fj):.3f} "
                f"({sum(f[1] > f[0] for f in fj)} of {len(fj)})" if fj else "–")
     print(f"| {learner} | {rule} | {len(runs)} | {mean_se([x['eval']['forward_velocity_mps']['mean'] for x in s])} | "
