@@ -214,8 +214,73 @@ TEST(TrainCommandTest, ACrossqRunResumesBitExactlyAfterSigterm) {
   EXPECT_THAT(a.final_files.at("actor.safetensors"), HasSubstr("actor.input_renorm.running_mean"));
 }
 
+double VelocityOf(const std::string& eval_json) {
+  return nlohmann::json::parse(eval_json).at("forward_velocity_mps").at("mean").get<double>();
+}
+
+TEST(TrainCommandTest, TheEndingDeliversThePolicyFastestOnValidationEpisodes) {
+  const fs::path dir = Folder("selection");
+  ASSERT_EQ(RunAprl("train --out " + dir.string() + kRun).exit_code, 0);
+  const nlohmann::json summary = nlohmann::json::parse(ReadText(dir / "summary.json"));
+  const nlohmann::json& selection = summary.at("selection");
+  EXPECT_EQ(selection.at("validation_seed"), 500);
+  // the kept checkpoint before the end and the last step's policy, each as `aprl eval` measures it on the
+  // validation episodes
+  const nlohmann::json& candidates = selection.at("candidates");
+  ASSERT_EQ(candidates.size(), 2u);
+  int64_t fastest = 0;
+  double best = -1e9;
+  for (const nlohmann::json& c : candidates) {
+    const int64_t step = c.at("step");
+    const CommandRun validation = RunAprl("eval --json --run " + dir.string() + " --checkpoint " +
+                                          std::to_string(step) + " --set eval.seed=500");
+    ASSERT_EQ(validation.exit_code, 0) << validation.err;
+    const double velocity = c.at("forward_velocity_mps").get<double>();
+    EXPECT_EQ(velocity, VelocityOf(validation.out)) << step;
+    if (velocity >= best) best = velocity, fastest = step;  // the later of equals
+  }
+  EXPECT_EQ(candidates[0].at("step"), 180);
+  EXPECT_EQ(candidates[1].at("step"), 200);
+  EXPECT_EQ(selection.at("policy_step"), fastest);
+  // final/ holds that policy, and the summary's evaluation (on the evaluation episodes) is of it
+  const nlohmann::json manifest = nlohmann::json::parse(ReadText(dir / "final" / "manifest.json"));
+  EXPECT_EQ(manifest.at("step"), fastest);
+  const CommandRun delivered = RunAprl("eval --json --run " + dir.string());
+  const CommandRun chosen =
+      RunAprl("eval --json --run " + dir.string() + " --checkpoint " + std::to_string(fastest));
+  EXPECT_EQ(VelocityOf(delivered.out), VelocityOf(chosen.out));
+  EXPECT_EQ(summary.at("eval").at("forward_velocity_mps").at("mean").get<double>(), VelocityOf(chosen.out));
+  // Fine-tuning starts from it too; a summary naming a step without its checkpoint is refused.
+  const CommandRun finetune = RunAprl("finetune --run " + dir.string() +
+                                      " --scenario flat --steps 10 --out " + Folder("selection_ft").string());
+  ASSERT_EQ(finetune.exit_code, 0) << finetune.err;
+  EXPECT_THAT(finetune.out, HasSubstr("before fine-tuning (step " + std::to_string(fastest) + ")"));
+  nlohmann::json edited = summary;
+  edited["selection"]["policy_step"] = 7;
+  WriteText(dir / "summary.json", edited.dump());
+  const CommandRun missing = RunAprl("finetune --run " + dir.string() + " --scenario flat --steps 10 --out " +
+                                     Folder("selection_ft_missing").string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.err, HasSubstr("delivers the policy of step 7 (summary.json, selection.policy_step)"));
+
+  // Without the choice, final/ is the last step's.
+  const fs::path last = Folder("no_selection");
+  ASSERT_EQ(RunAprl("train --out " + last.string() + kRun + " --set eval.select_policy=false").exit_code, 0);
+  EXPECT_FALSE(nlohmann::json::parse(ReadText(last / "summary.json")).contains("selection"));
+  EXPECT_EQ(nlohmann::json::parse(ReadText(last / "final" / "manifest.json")).at("step"), 200);
+  // Validation episodes that are also evaluation episodes are refused before any folder exists.
+  const fs::path overlap_dir = Folder("overlap");
+  const CommandRun overlap =
+      RunAprl("train --out " + overlap_dir.string() + kRun + " --set eval.validation_seed=999");
+  EXPECT_EQ(overlap.exit_code, 2);
+  EXPECT_THAT(overlap.err, HasSubstr("eval.validation_seed = 999: its episodes overlap the evaluation's"));
+  EXPECT_THAT(overlap.err, HasSubstr("use at most 998"));
+  EXPECT_FALSE(fs::exists(overlap_dir));
+}
+
 TEST(TrainCommandTest, AnUnknownLearnerAndTheOtherLearnersKeyExitTwo) {
-  const CommandRun unknown = RunAprl("train --set agent.algorithm=sac --out " + Folder("sac").string());
+  const fs::path sac = Folder("sac");
+  const CommandRun unknown = RunAprl("train --set agent.algorithm=sac --out " + sac.string());
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_THAT(unknown.err, HasSubstr("agent.algorithm"));
   EXPECT_THAT(unknown.err, HasSubstr("one of \"droq\" \"crossq\""));
@@ -223,7 +288,7 @@ TEST(TrainCommandTest, AnUnknownLearnerAndTheOtherLearnersKeyExitTwo) {
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_THAT(other.err,
               HasSubstr("crossq.utd is a key of the crossq learner, but agent.algorithm is 'droq'"));
-  EXPECT_FALSE(fs::exists(Folder("sac")));
+  EXPECT_FALSE(fs::exists(sac));
 }
 
 TEST(TrainCommandTest, ContinuingARunWithTheOtherLearnerIsRefusedNamingBoth) {

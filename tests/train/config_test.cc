@@ -143,9 +143,11 @@ TEST(ConfigTest, ARunFolderWrittenBeforeAKeyKeepsTheOldMeaningAPresetGetsTheDefa
   EXPECT_EQ(old.limits.shrink_cooldown, 0);  // nor these
   EXPECT_EQ(old.limits.recovery_steps, 0);
   EXPECT_EQ(old.reward.lateral_weight, 0.0);
-  EXPECT_EQ(old.agent.matmul, "eigen");  // the products of every run before agent.matmul
-  EXPECT_EQ(old.limits.fit_steps, 0);    // their fresh policies acted as initialised
+  EXPECT_EQ(old.agent.matmul, "eigen");    // the products of every run before agent.matmul
+  EXPECT_EQ(old.limits.fit_steps, 0);      // their fresh policies acted as initialised
   EXPECT_EQ(old.limits.level_shift, 0.0);  // nor did a level shift shrink
+  EXPECT_FALSE(old.eval.select_policy);    // and final/ held the last step's policy
+  EXPECT_TRUE(Config{}.eval.select_policy);
   EXPECT_FALSE(LoadConfig(WriteFile("old_run_no_task.toml", std::string(kResolvedConfigHeader) + "\n"), {})
                    .task.hold_heading);
   // A file that says it keeps its value; a preset without the header gets the default.

@@ -3,9 +3,8 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "aprl/app/commands.h"
 #include "aprl/app/config_options.h"

@@ -1,9 +1,11 @@
-// `aprl finetune`: continue a run's training in a scenario (DESIGN.md §5) from its newest checkpoint, in a
-// new run folder, with the evaluation protocol before and after. The original run is only read.
+// `aprl finetune`: continue a run's training in a scenario (DESIGN.md §5) from the checkpoint of the policy
+// it delivers, in a new run folder, with the evaluation protocol before and after. The original run is only
+// read.
 #include <unistd.h>
 
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +36,21 @@ struct FinetuneOptions {
 
 void Log(const std::string& line) { std::cerr << line << "\n"; }
 
-std::filesystem::path NewestCheckpoint(const std::filesystem::path& run) {
+// The checkpoint of the policy the run delivers (summary.json's selection.policy_step, eval.select_policy),
+// else its newest: fine-tuning improves the policy a user has, not one the run passed over.
+std::filesystem::path StartCheckpoint(const std::filesystem::path& run) {
+  const std::optional<nlohmann::json> summary = ReadJsonFile(run / kSummaryFile);
+  if (summary && summary->is_object() && summary->contains("selection")) {
+    const int64_t step = summary->at("selection").value("policy_step", int64_t{-1});
+    for (const std::filesystem::path& checkpoint : CheckpointStore(run).List()) {
+      if (CheckpointStore::StepOf(checkpoint) != step) continue;
+      CheckpointStore::Verify(checkpoint);
+      return checkpoint;
+    }
+    throw InputError(
+        run.string() + " delivers the policy of step " + std::to_string(step) +
+        " (summary.json, selection.policy_step) but holds no checkpoint of that step to fine-tune");
+  }
   const auto latest = CheckpointStore(run).LatestValid(Log);
   if (!latest) throw InputError(run.string() + " has no valid checkpoint to fine-tune from");
   return *latest;
@@ -68,7 +84,7 @@ void AddFinetuneCommand(CLI::App& app) {
       ->take_all();
   command->add_flag("--force", o->force, "replace a run already in --out");
   command->callback([o] {
-    const std::filesystem::path source(o->run), checkpoint = NewestCheckpoint(source);
+    const std::filesystem::path source(o->run), checkpoint = StartCheckpoint(source);
     const std::filesystem::path out = o->out.empty() ? source.string() + "_ft_" + o->scenario : o->out;
     if (std::filesystem::weakly_canonical(out) == std::filesystem::weakly_canonical(source)) {
       throw InputError("--out must differ from --run: fine-tuning never modifies the original run");
@@ -88,11 +104,14 @@ void AddFinetuneCommand(CLI::App& app) {
     WriteEvalResult(out, o->scenario + "_before", ToJson(before));
     std::cout << "before fine-tuning (step " << start << ")\n" << Table(before) << std::flush;
     Log("fine-tuning " + std::to_string(o->steps) + " steps in " + o->scenario + " into " + out.string());
-    trainer.set_evaluation([&](Agent& agent) {
+    // No choice of policy here: the fine-tuned policy is the one compared with the one it started from.
+    trainer.set_ending([&](Agent& agent) {
       const PolicyEval after = EvaluatePolicy(config, agent, o->scenario);
       WriteEvalResult(out, o->scenario, ToJson(after));
       std::cout << "after fine-tuning (step " << trainer.step() << ")\n" << Table(after);
-      return nlohmann::json{{"eval_before", ToJson(before)}, {"eval", ToJson(after)}};
+      RunEnding ending;
+      ending.summary = {{"eval_before", ToJson(before)}, {"eval", ToJson(after)}};
+      return ending;
     });
     if (!trainer.Run(InstallStopSignals())) std::exit(130);
   });

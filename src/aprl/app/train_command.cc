@@ -6,6 +6,7 @@
 
 #include "aprl/app/commands.h"
 #include "aprl/app/config_options.h"
+#include "aprl/app/policy_selection.h"
 #include "aprl/app/stop_signal.h"
 #include "aprl/core/error.h"
 #include "aprl/eval/policy_eval.h"
@@ -34,17 +35,27 @@ void InstallVideoClips(const Config& config, const std::filesystem::path& run_di
 }
 
 // Trains `run_dir` to its configured length, or only finishes its ending when a resume found the steps
-// done; exits 130 when stopped by a signal (after the checkpoint).
+// done; exits 130 when stopped by a signal (after the checkpoint). The ending delivers the policy that
+// eval.select_policy chooses and evaluates it.
 void TrainToEnd(const Config& config, const std::filesystem::path& run_dir, Trainer& trainer) {
   InstallVideoClips(config, run_dir, trainer);
   if (config.train.eval_seconds > 0) {
     // the protocol in the run's own scene, with the velocity window of train.eval_seconds
-    trainer.set_evaluation([config](Agent& agent) {
+    trainer.set_ending([config, run_dir, &trainer](Agent& agent) {
       Config eval_config = config;
       eval_config.eval.set_window(config.train.eval_seconds);
-      const PolicyEval eval = EvaluatePolicy(eval_config, agent, "training scene");
+      RunEnding ending;
+      if (config.eval.select_policy) {
+        ending = SelectPolicy(eval_config, run_dir, agent, trainer.step());
+        Log("delivered policy: step " +
+            std::to_string(ending.summary["selection"]["policy_step"].get<int64_t>()) +
+            ", the fastest on validation episodes of " + ending.summary["selection"]["candidates"].dump());
+      }
+      const PolicyEval eval =
+          EvaluatePolicy(eval_config, ending.policy ? *ending.policy : agent, "training scene");
       Log("evaluation: " + Summary(eval));
-      return nlohmann::json{{"eval", ToJson(eval)}};
+      ending.summary["eval"] = ToJson(eval);
+      return ending;
     });
   }
   if (!trainer.Run(InstallStopSignals())) std::exit(130);
@@ -96,6 +107,7 @@ void AddTrainCommand(CLI::App& app) {
         o->out_given ? RunFolderOption(o->out, "--out")
                      : DefaultRunFolder(options.path, config.run.seed, options.scenario);
     // Everything that can fail on bad input happens before the folder is touched.
+    CheckValidationEpisodes(config.eval);
     Trainer trainer(config, run_dir, Log, isatty(STDERR_FILENO) != 0);
     CreateRunFolder(run_dir, config, o->force);
     Log("training " + std::to_string(config.train.steps) + " steps into " + run_dir.string());

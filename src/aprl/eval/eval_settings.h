@@ -14,6 +14,11 @@ struct EvalSettings {
   double max_lateral_drift = 0.5;  // m off the path's axis; beyond it the robot is put back on the path
   bool report_finish_time = true;  // off where the paper reports velocity only (frozen joint)
   int seed = 1000;  // episode k draws its pushes and noise from seed + k, the same for every run compared
+  // At the end of training (train.eval_seconds > 0) the run delivers in final/ the policy, of its last step
+  // and its kept checkpoints, that walks fastest on validation episodes: a last step caught in a passing
+  // collapse is not what a user deploys. Off: final/ holds the last step's policy.
+  bool select_policy = true;
+  int validation_seed = 500;  // validation episode k draws from validation_seed + k: never an evaluation's
 
   // Sets the velocity window, lengthening the cap where it is shorter (an episode lasts at least the window).
   void set_window(double window_seconds) {

@@ -76,7 +76,7 @@ void UpgradeLearnerKeys(toml::table& document) {
 const std::vector<std::pair<std::string, std::string>> kOldMeanings = {
     {"task.hold_heading", "false"}, {"task.path_lookahead", "0.0"},   {"limits.shrink_cooldown", "0"},
     {"limits.recovery_steps", "0"}, {"reward.lateral_weight", "0.0"}, {"agent.matmul", "'eigen'"},
-    {"limits.fit_steps", "0"},      {"limits.level_shift", "0.0"}};
+    {"limits.fit_steps", "0"},      {"limits.level_shift", "0.0"},    {"eval.select_policy", "false"}};
 
 void KeepOldMeanings(toml::table& document) {
   for (const auto& [key, value] : kOldMeanings) {

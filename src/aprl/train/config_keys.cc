@@ -174,8 +174,9 @@ void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
            "steps: half-life of the recent surprise level of level_shift");
   s.AddInt("limits.surprise_start", &c.surprise_start, 0, std::numeric_limits<int>::max(),
            "training steps before a surprise may shrink the limit");
-  s.AddInt("limits.fit_steps", &c.fit_steps, 0, 1000000,
-           "actor steps on the limit's penalty alone before a fresh policy first acts; 0 = off (Algorithm 1)");
+  s.AddInt(
+      "limits.fit_steps", &c.fit_steps, 0, 1000000,
+      "actor steps on the limit's penalty alone before a fresh policy first acts; 0 = off (Algorithm 1)");
   s.AddInt("limits.reset_interval", &c.reset_interval, 0, std::numeric_limits<int>::max(),
            "∇_M: reset the networks when steps since a shrink × utd exceed it; 0 = never");
   s.AddString("limits.penalty", &c.penalty, {"hinge", "gated_l1"},
@@ -224,6 +225,10 @@ void AddEvalKeys(ConfigSchema& s, EvalSettings& c) {
   s.AddBool("eval.report_finish_time", &c.report_finish_time, "report the finish time (off: velocity only)");
   s.AddInt("eval.seed", &c.seed, 0, std::numeric_limits<int>::max() - 1000,
            "episode k's pushes and noise come from seed + k");
+  s.AddBool("eval.select_policy", &c.select_policy,
+            "deliver the fastest on validation of the last and kept policies; off: the last");
+  s.AddInt("eval.validation_seed", &c.validation_seed, 0, std::numeric_limits<int>::max() - 1000,
+           "validation episode k's pushes and noise come from validation_seed + k");
 }
 
 void AddRealKeys(ConfigSchema& s, RealSettings& c) {

@@ -163,8 +163,8 @@ void Trainer::Step() {
 }
 
 void Trainer::FitToLimit(int64_t step) {
-  const std::string fitted = FitPolicyToLimit(config_.limits, soft_limit_.value(), step,
-                                              action_limits_, *agent_, buffer_, batch_);
+  const std::string fitted =
+      FitPolicyToLimit(config_.limits, soft_limit_.value(), step, action_limits_, *agent_, buffer_, batch_);
   if (!fitted.empty()) log_(fitted);
 }
 
@@ -311,8 +311,11 @@ void Trainer::LoadCheckpoint(const std::filesystem::path& checkpoint, bool envir
 
 void Trainer::Finish() {
   FaultPoint("finish");
-  WriteFinalFolder(run_dir_, counters_.step, [this](const std::filesystem::path& folder) {
-    SaveAgentNetworks(*agent_, folder);
+  RunEnding ending = ending_ ? ending_(*agent_) : RunEnding{};
+  Agent& policy = ending.policy ? *ending.policy : *agent_;
+  WriteFinalFolder(run_dir_, ending.policy ? ending.policy_step : counters_.step, [&](const auto& folder) {
+    SaveAgentNetworks(policy, folder);
+    // the last step's fall critic even beside an earlier policy: it only filters training actions
     if (!safety_) return;
     TensorMap tensors;
     std::map<std::string, std::string> metadata;
@@ -321,7 +324,7 @@ void Trainer::Finish() {
   });
   FaultPoint("final");
   nlohmann::json summary = RunSummary(counters_, soft_limit_, config_.limits);
-  if (evaluate_) summary.update(evaluate_(*agent_));
+  summary.update(ending.summary);
   // Last: a summary.json that reports every step is what marks the run complete.
   WriteFileAtomically(run_dir_ / kSummaryFile, summary.dump(2) + "\n");
 }

@@ -31,6 +31,14 @@
 
 namespace aprl {
 
+// What a run's ending delivers: the policy of final/ (null: the trainer's own, of the last step) and what it
+// adds to summary.json (e.g. {"eval": ...}).
+struct RunEnding {
+  std::unique_ptr<Agent> policy;
+  int64_t policy_step = 0;  // the step of `policy`
+  nlohmann::json summary = nlohmann::json::object();
+};
+
 class Trainer {
  public:
   // A trainer for the run folder `run_dir` (created by CreateRunFolder) with `config`. `log` gets progress
@@ -50,11 +58,11 @@ class Trainer {
   int64_t ContinueFrom(const std::filesystem::path& checkpoint);
   // Called after every environment step with the new step count (e.g. to record a video clip).
   void set_step_hook(std::function<void(int64_t)> hook) { step_hook_ = std::move(hook); }
-  // What the end of the run adds to summary.json (e.g. {"eval": ...}), computed after final/ is written.
-  void set_evaluation(std::function<nlohmann::json(Agent&)> evaluate) { evaluate_ = std::move(evaluate); }
+  // The end of the run, given the last step's agent: the policy final/ delivers and what summary.json adds.
+  void set_ending(std::function<RunEnding(Agent&)> ending) { ending_ = std::move(ending); }
   // Trains until config.train.steps, or until `stop` becomes true or the step reaches `pause_at` (if > 0):
-  // then it checkpoints and returns false. Returns true when the run is complete: final/ published, then
-  // the evaluation, then summary.json, the mark of a complete run, in one write. A run resumed at its last
+  // then it checkpoints and returns false. Returns true when the run is complete: the ending (evaluation),
+  // final/ published, then summary.json, the mark of a complete run, in one write. A run resumed at its last
   // step only does what its ending still lacks.
   bool Run(const std::atomic<bool>& stop, int64_t pause_at = 0);
 
@@ -93,7 +101,7 @@ class Trainer {
   std::filesystem::path run_dir_;
   std::function<void(const std::string&)> log_;
   std::function<void(int64_t)> step_hook_;
-  std::function<nlohmann::json(Agent&)> evaluate_;
+  std::function<RunEnding(Agent&)> ending_;
   MujocoGo1 robot_;
   Go1WalkTask task_;
   std::unique_ptr<Agent> agent_;
