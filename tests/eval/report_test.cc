@@ -66,6 +66,8 @@ fs::path SyntheticRuns() {
     eval["straight_fraction"] = {{"mean", 0.9 - 0.1 * s}, {"std", 0.0}};
     eval["drifts"] = {{"mean", 1.0 + 2 * s}, {"std", 0.0}};
     AddToSummary(aprl, "eval", eval);
+    // seed 1 delivers its checkpoint of step 9000 (eval.select_policy), seed 0 its last step's
+    AddToSummary(aprl, "selection", {{"policy_step", 10000 - 1000 * s}});
     WriteEvalResult(aprl, "ramp", Evaluation(0.5 - 0.1 * s, 8 + 2 * s));
     MakeRun(
         root / ("no_reg_s" + std::to_string(s)), "no_reg", [](int) { return 0.2; }, 50 + 10 * s, 900);
@@ -114,8 +116,11 @@ TEST_F(ReportTest, MethodTableMatchesTheSyntheticRuns) {
   EXPECT_NEAR(aprl.eval_velocity.mean, 0.75, 1e-9);
   EXPECT_NEAR(aprl.eval_straight.mean, 0.85, 1e-9);
   EXPECT_NEAR(aprl.eval_drifts.mean, 2.0, 1e-9);
+  EXPECT_EQ(aprl.earlier_policies, 1);
+  EXPECT_EQ(data_->runs[1].policy_step, 9000);
+  EXPECT_EQ(data_->runs[2].policy_step, 10000);     // no_reg without a choice: its last step
   EXPECT_EQ(data_->methods[1].eval_straight.n, 0);  // evaluations from before the key: no value
-  EXPECT_EQ(data_->methods[1].method, "no_reg");  // the paper's order, not the alphabet
+  EXPECT_EQ(data_->methods[1].method, "no_reg");    // the paper's order, not the alphabet
   EXPECT_EQ(data_->methods[1].reached, 0);
   EXPECT_NEAR(data_->methods[1].falls.mean, 55, 1e-9);
   EXPECT_EQ(data_->methods[2].method, "non_adaptive");
@@ -164,10 +169,13 @@ TEST_F(ReportTest, WritesFiguresWithOneSeriesPerMethodAndTheTables) {
   WriteReport(*data_, ReportSettings{}, out, PlotSettings{});
   const std::string md = Read(out / "report.md");
   EXPECT_THAT(
-      md, HasSubstr("| aprl | 2 | 10000 | 0.930 ± 0.030 | 0.750 ± 0.050 | 85 ± 5 | 2.0 ± 1.0 | 11.5 ± 1.5 | "
-                    "3500 ± 500 (2/2) | 10.5 ± 0.5 |"));
-  EXPECT_THAT(md,
-              HasSubstr("| no_reg | 2 | 10000 | 0.200 ± 0.000 | - | - | - | 55.0 ± 5.0 | - (0/2) | 15.0 ± 0.0 |"));
+      md,
+      HasSubstr("| aprl | 2 | 10000 | 0.930 ± 0.030 | 0.750 ± 0.050 | 1 | 85 ± 5 | 2.0 ± 1.0 | 11.5 ± 1.5 | "
+                "3500 ± 500 (2/2) | 10.5 ± 0.5 |"));
+  EXPECT_THAT(
+      md, HasSubstr(
+              "| no_reg | 2 | 10000 | 0.200 ± 0.000 | - | 0 | - | - | 55.0 ± 5.0 | - (0/2) | 15.0 ± 0.0 |"));
+  EXPECT_THAT(md, HasSubstr("| aprl | 1 | 10000 | 0.960 | 0.800 | 9000 | 13 |"));  // its policy's step
   EXPECT_THAT(md,
               HasSubstr("| aprl | ramp | 0.450 ± 0.050 | 0.550 ± 0.050 | 9.00 ± 1.00 | 8.00 ± 1.00 | 2 |"));
   EXPECT_THAT(md, HasSubstr("![Comparisons"));

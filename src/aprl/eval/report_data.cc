@@ -108,6 +108,7 @@ RunStats ReadRunStats(const TrainingRun& training, const ReportSettings& setting
   stats.final_velocity = MeanAndStandardError(Finite(final_rows)).mean;
   stats.falls = static_cast<int64_t>(metrics.Last("falls").value_or(0));
   stats.wall_seconds = metrics.Last("wall_s").value_or(0);
+  stats.policy_step = stats.steps;
   if (const auto summary = ReadJsonFile(run.dir / kSummaryFile)) {
     stats.falls = summary->value("falls", stats.falls);
     stats.wall_seconds = summary->value("wall_seconds", stats.wall_seconds);
@@ -117,6 +118,8 @@ RunStats ReadRunStats(const TrainingRun& training, const ReportSettings& setting
       stats.eval_straight = EvalMean(eval, "straight_fraction");
       stats.eval_drifts = EvalMean(eval, "drifts");
     }
+    if (summary->contains("selection"))
+      stats.policy_step = (*summary)["selection"].value("policy_step", stats.policy_step);
   }
   return stats;
 }
@@ -136,6 +139,7 @@ MethodRow Aggregate(const std::string& method, const std::vector<RunStats>& runs
     if (r.eval_velocity) eval.push_back(*r.eval_velocity);
     if (r.eval_straight) straight.push_back(*r.eval_straight);
     if (r.eval_drifts) drifts.push_back(*r.eval_drifts);
+    if (r.policy_step < r.steps) ++row.earlier_policies;
   }
   row.reached = static_cast<int>(to_target.size());
   row.final_velocity = MeanAndStandardError(velocity);

@@ -46,6 +46,8 @@ struct RunStats {
   std::optional<double> eval_velocity;  // summary.json's end-of-run evaluation, m/s
   std::optional<double> eval_straight;  // its world-x progress over body-frame distance (newer runs)
   std::optional<double> eval_drifts;    // its lateral put-backs per episode (newer runs)
+  int64_t policy_step =
+      0;  // the step of the evaluated (delivered) policy: `steps` unless a choice chose earlier
 };
 
 struct MethodRow {
@@ -54,6 +56,8 @@ struct MethodRow {
   MeanSe final_velocity, falls, steps_to_target, wall_minutes, eval_velocity, eval_straight, eval_drifts;
   int runs = 0;
   int reached = 0;  // runs that reached the velocity target
+  int earlier_policies =
+      0;  // runs that deliver a policy of an earlier step than their last (eval.select_policy)
 };
 
 // One metric of one method against environment steps; at each step, the runs logged there.

@@ -93,8 +93,11 @@ void MethodTable(const ReportData& data, const ReportSettings& settings, ReportD
   doc.Paragraph(
       "Mean ± standard error across seeds. Final velocity: mean training forward velocity over the last " +
       Fixed(100 * settings.final_fraction, 0) +
-      " % of the steps. Evaluation: the deterministic policy at the end of training (summary.json); "
-      "along +x: its world-x progress as a share of its body-frame distance, put-backs: lateral drifts "
+      " % of the steps. Evaluation: the deterministic policy the run delivers (summary.json): its last "
+      "step's, or with eval.select_policy the fastest on validation episodes of it and the kept checkpoints' "
+      "(earlier policies: the runs where that is an earlier step's); along +x: its world-x progress as a "
+      "share of its "
+      "body-frame distance, put-backs: lateral drifts "
       "per episode that put it back on the path. "
       "Steps to " +
       target +
@@ -103,15 +106,14 @@ void MethodTable(const ReportData& data, const ReportSettings& settings, ReportD
   std::vector<std::vector<std::string>> rows;
   for (const MethodRow& m : data.methods) {
     rows.push_back({m.method, std::to_string(m.runs), std::to_string(m.steps), PlusMinus(m.final_velocity, 3),
-                    PlusMinus(m.eval_velocity, 3), Percent(m.eval_straight), PlusMinus(m.eval_drifts, 1),
-                    PlusMinus(m.falls, 1),
+                    PlusMinus(m.eval_velocity, 3), std::to_string(m.earlier_policies),
+                    Percent(m.eval_straight), PlusMinus(m.eval_drifts, 1), PlusMinus(m.falls, 1),
                     PlusMinus(m.steps_to_target, 0) + " (" + std::to_string(m.reached) + "/" +
                         std::to_string(m.runs) + ")",
                     PlusMinus(m.wall_minutes, 1)});
   }
-  doc.Table({"method", "seeds", "steps", "final velocity (m/s)", "eval velocity (m/s)", "along +x (%)",
-             "put-backs", "falls",
-             "steps to " + target + " m/s", "wall time (min)"},
+  doc.Table({"method", "seeds", "steps", "final velocity (m/s)", "eval velocity (m/s)", "earlier",
+             "along +x (%)", "put-backs", "falls", "steps to " + target + " m/s", "wall time (min)"},
             rows);
 }
 
@@ -121,11 +123,12 @@ void RunTable(const ReportData& data, ReportDocument& doc) {
   for (const RunStats& r : data.runs) {
     rows.push_back({r.run.method, std::to_string(r.run.seed), std::to_string(r.steps),
                     Fixed(r.final_velocity, 3), r.eval_velocity ? Fixed(*r.eval_velocity, 3) : "-",
-                    std::to_string(r.falls), r.steps_to_target ? std::to_string(*r.steps_to_target) : "never",
+                    std::to_string(r.policy_step), std::to_string(r.falls),
+                    r.steps_to_target ? std::to_string(*r.steps_to_target) : "never",
                     Fixed(r.wall_seconds / 60, 1), r.run.dir.string()});
   }
-  doc.Table({"method", "seed", "steps", "final velocity (m/s)", "eval velocity (m/s)", "falls",
-             "steps to target", "wall time (min)", "folder"},
+  doc.Table({"method", "seed", "steps", "final velocity (m/s)", "eval velocity (m/s)", "policy of step",
+             "falls", "steps to target", "wall time (min)", "folder"},
             rows);
 }
 
@@ -167,14 +170,14 @@ void FallRateTable(const ReportData& data, ReportDocument& doc) {
     edges = &r.stats.limit_bins;
     std::vector<std::string> row = {r.run.method, std::to_string(r.run.seed)};
     for (const LimitBin& b : r.stats.limit_bins)
-      row.push_back(b.steps == 0 ? "-" : Fixed(b.FallsPerThousand(), 1) + " (" + std::to_string(b.steps) + ")");
+      row.push_back(b.steps == 0 ? "-"
+                                 : Fixed(b.FallsPerThousand(), 1) + " (" + std::to_string(b.steps) + ")");
     bins.push_back(row);
   }
   if (edges == nullptr) return;
   doc.Paragraph("Falls per 1 000 steps at each level of A (steps taken there in brackets).");
   std::vector<std::string> header = {"method", "seed"};
-  for (const LimitBin& b : *edges)
-    header.push_back("A " + Fixed(b.lower, 1) + "–" + Fixed(b.upper, 1));
+  for (const LimitBin& b : *edges) header.push_back("A " + Fixed(b.lower, 1) + "–" + Fixed(b.upper, 1));
   doc.Table(header, bins);
 }
 
