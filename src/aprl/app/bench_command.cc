@@ -3,8 +3,9 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "aprl/app/commands.h"
 #include "aprl/app/config_options.h"

@@ -47,8 +47,7 @@ void TrainToEnd(const Config& config, const std::filesystem::path& run_dir, Trai
       RunEnding ending;
       if (config.eval.select_policy) {
         ending = SelectPolicy(eval_config, run_dir, agent, trainer.step());
-        Log("delivered policy: step " +
-            std::to_string(ending.summary["selection"]["policy_step"].get<int64_t>()) +
+        Log("delivered policy: step " + std::to_string(ending.policy_step) +
             ", the fastest on validation episodes of " + ending.summary["selection"]["candidates"].dump());
       }
       const PolicyEval eval =

@@ -46,8 +46,8 @@ struct RunStats {
   std::optional<double> eval_velocity;  // summary.json's end-of-run evaluation, m/s
   std::optional<double> eval_straight;  // its world-x progress over body-frame distance (newer runs)
   std::optional<double> eval_drifts;    // its lateral put-backs per episode (newer runs)
-  int64_t policy_step =
-      0;  // the step of the evaluated (delivered) policy: `steps` unless a choice chose earlier
+  // The step of the evaluated (delivered) policy: `steps` unless eval.select_policy chose an earlier one.
+  int64_t policy_step = 0;
 };
 
 struct MethodRow {

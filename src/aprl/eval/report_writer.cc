@@ -96,9 +96,7 @@ void MethodTable(const ReportData& data, const ReportSettings& settings, ReportD
       " % of the steps. Evaluation: the deterministic policy the run delivers (summary.json): its last "
       "step's, or with eval.select_policy the fastest on validation episodes of it and the kept checkpoints' "
       "(earlier policies: the runs where that is an earlier step's); along +x: its world-x progress as a "
-      "share of its "
-      "body-frame distance, put-backs: lateral drifts "
-      "per episode that put it back on the path. "
+      "share of its body-frame distance, put-backs: lateral drifts per episode that put it back on the path. "
       "Steps to " +
       target +
       " m/s: first logged step whose forward velocity reaches it, over the "
@@ -112,7 +110,7 @@ void MethodTable(const ReportData& data, const ReportSettings& settings, ReportD
                         std::to_string(m.runs) + ")",
                     PlusMinus(m.wall_minutes, 1)});
   }
-  doc.Table({"method", "seeds", "steps", "final velocity (m/s)", "eval velocity (m/s)", "earlier",
+  doc.Table({"method", "seeds", "steps", "final velocity (m/s)", "eval velocity (m/s)", "earlier policies",
              "along +x (%)", "put-backs", "falls", "steps to " + target + " m/s", "wall time (min)"},
             rows);
 }
@@ -170,14 +168,14 @@ void FallRateTable(const ReportData& data, ReportDocument& doc) {
     edges = &r.stats.limit_bins;
     std::vector<std::string> row = {r.run.method, std::to_string(r.run.seed)};
     for (const LimitBin& b : r.stats.limit_bins)
-      row.push_back(b.steps == 0 ? "-"
-                                 : Fixed(b.FallsPerThousand(), 1) + " (" + std::to_string(b.steps) + ")");
+      row.push_back(b.steps == 0 ? "-" : Fixed(b.FallsPerThousand(), 1) + " (" + std::to_string(b.steps) + ")");
     bins.push_back(row);
   }
   if (edges == nullptr) return;
   doc.Paragraph("Falls per 1 000 steps at each level of A (steps taken there in brackets).");
   std::vector<std::string> header = {"method", "seed"};
-  for (const LimitBin& b : *edges) header.push_back("A " + Fixed(b.lower, 1) + "–" + Fixed(b.upper, 1));
+  for (const LimitBin& b : *edges)
+    header.push_back("A " + Fixed(b.lower, 1) + "–" + Fixed(b.upper, 1));
   doc.Table(header, bins);
 }
 

@@ -174,9 +174,8 @@ void AddLimitsKeys(ConfigSchema& s, LimitsSettings& c) {
            "steps: half-life of the recent surprise level of level_shift");
   s.AddInt("limits.surprise_start", &c.surprise_start, 0, std::numeric_limits<int>::max(),
            "training steps before a surprise may shrink the limit");
-  s.AddInt(
-      "limits.fit_steps", &c.fit_steps, 0, 1000000,
-      "actor steps on the limit's penalty alone before a fresh policy first acts; 0 = off (Algorithm 1)");
+  s.AddInt("limits.fit_steps", &c.fit_steps, 0, 1000000,
+           "actor steps on the limit's penalty alone before a fresh policy first acts; 0 = off (Algorithm 1)");
   s.AddInt("limits.reset_interval", &c.reset_interval, 0, std::numeric_limits<int>::max(),
            "∇_M: reset the networks when steps since a shrink × utd exceed it; 0 = never");
   s.AddString("limits.penalty", &c.penalty, {"hinge", "gated_l1"},
