@@ -4,6 +4,7 @@ import csv
 import json
 import math
 import statistics
+import tomllib
 
 STANDING = 0.3  # m/s: an evaluation below this is a policy that does not walk
 
@@ -34,4 +35,6 @@ def finetune(run, scenario):
     if not (ft / "summary.json").exists():
         return None
     v = lambda name: json.load(open(ft / "eval" / f"{name}.json"))["forward_velocity_mps"]["mean"]
-    return v(scenario + "_before"), v(scenario), len(shrinks(ft, 40000, 40500))
+    # a fine-tune starts at its parent's delivered policy's step (eval.select_policy), not always 40 000
+    start = tomllib.load(open(ft / "config.toml", "rb"))["train"]["finetune_start"]
+    return v(scenario + "_before"), v(scenario), len(shrinks(ft, start, start + 500))

@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Tables of docs/results/README.md's section on the delivered policy (eval.select_policy, issue 16):
+the protocol's runs (protocol/runs) with the delivered policy against the last step's (and the delivered
+policy with path pursuit, pursuit/<run>.json), and both rules'
+CrossQ runs of seeds 0-4 and 8-23 reselected (seeds24/<rule>/aprl_s<k>: summary.json of the ending with the
+choice, summary_last_step.json of the original ending). Run: /usr/bin/python3 docs/results/selection/table.py"""
+import json
+import pathlib
+import sys
+
+HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+from run_stats import STANDING, finetune, mean_se  # noqa: E402
+
+# where each method's original ending (the last step's policy) is banked
+LAST_STEP = {"aprl": "level_default/runs", "non_adaptive": "fit_grid/runs", "no_reg": "grid/runs",
+             "restricted": "grid/runs"}
+
+
+def eval_velocity(summary_path):
+    return json.load(open(summary_path))["eval"]["forward_velocity_mps"]["mean"]
+
+
+def eval_mean(summary_path, key):
+    return json.load(open(summary_path))["eval"][key]["mean"]
+
+
+def policy_step(summary_path):
+    s = json.load(open(summary_path))
+    return s["selection"]["policy_step"], s["steps"]
+
+
+def pursuit(run):
+    """The delivered policy with path pursuit (pursuit/<run>.json of `aprl eval --set task.path_lookahead=2`)."""
+    e = json.load(open(HERE / "pursuit" / f"{run.name}.json"))
+    return e["forward_velocity_mps"]["mean"], e["drifts"]["mean"]
+
+
+def protocol_table():
+    print("| method | eval, last step's policy (m/s) | eval, delivered policy (m/s) | earlier policies | "
+          "put-backs / 20 s (delivered) | with path pursuit: velocity, put-backs | falls |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for method in ["aprl", "non_adaptive", "no_reg", "restricted"]:
+        runs = [HERE / "protocol/runs" / f"{method}_s{s}" for s in range(5)]
+        last = [eval_velocity(HERE.parent / LAST_STEP[method] / r.name / "summary.json") for r in runs]
+        delivered = [eval_velocity(r / "summary.json") for r in runs]
+        earlier = [r.name[-1] for r in runs if policy_step(r / "summary.json")[0] < policy_step(r / "summary.json")[1]]
+        drifts = [eval_mean(r / "summary.json", "drifts") for r in runs]
+        falls = [json.load(open(r / "summary.json"))["falls"] for r in runs]
+        followed = [pursuit(r) for r in runs]
+        print(f"| {method} | {mean_se(last)} | {mean_se(delivered)} | {len(earlier)} of 5"
+              f"{' (seed ' + ', '.join(earlier) + ')' if earlier else ''} | {mean_se(drifts, 1)} | "
+              f"{mean_se([v for v, _ in followed])}, {sum(d for _, d in followed) / len(followed):.1f} | "
+              f"{mean_se(falls, 1)} |")
+
+
+def finetune_table():
+    print("\nFine-tunes of the protocol's runs (3 000 steps from the delivered policy, episodes 1000-1002):\n")
+    print("| method | scenario | before | after | faster after | shrinks in the first 500 steps | per seed |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for method in ["aprl", "restricted"]:
+        for scenario in ["ramp", "mattress", "grass", "frozen_joint"]:
+            fts = [finetune(HERE / "protocol/runs" / f"{method}_s{s}", scenario) for s in range(5)]
+            before, after = [f[0] for f in fts], [f[1] for f in fts]
+            b, a = sum(before) / 5, sum(after) / 5
+            print(f"| {method} | {scenario} | {b:.3f} | {a:.3f} ({a / b - 1:+.1%}) | "
+                  f"{sum(y > x for x, y in zip(before, after))} of 5 | {sum(f[2] > 0 for f in fts)} of 5 | " +
+                  ", ".join(f"{x:.3f} → {y:.3f}" for x, y in zip(before, after)) + " |")
+
+
+def seeds_table():
+    seeds = [0, 1, 2, 3, 4] + list(range(8, 24))
+    print(f"\n{len(seeds)} seeds (0-4, 8-23), CrossQ, 40 000 steps:\n")
+    print("| rule | eval, last step's policy (m/s) | stand (< 0.3 m/s) | eval, delivered (m/s) | stand | "
+          "earlier policies | of which the last step's walked |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for rule, name in [("delta", "Δ_M alone"), ("level", "level_shift 1.5")]:
+        runs = [HERE / "seeds24" / rule / f"aprl_s{s}" for s in seeds]
+        last = [eval_velocity(r / "summary_last_step.json") for r in runs]
+        delivered = [eval_velocity(r / "summary.json") for r in runs]
+        earlier = [k for k, r in enumerate(runs) if policy_step(r / "summary.json")[0] < 40000]
+        walked = [k for k in earlier if last[k] >= STANDING]
+        changes = ", ".join(f"s{seeds[k]} {last[k]:.3f} → {delivered[k]:.3f}" for k in earlier)
+        print(f"| {name} | {mean_se(last)} | {sum(v < STANDING for v in last)} | {mean_se(delivered)} | "
+              f"{sum(v < STANDING for v in delivered)} | {len(earlier)} ({changes}) | {len(walked)} |")
+
+
+if __name__ == "__main__":
+    protocol_table()
+    finetune_table()
+    seeds_table()
