@@ -56,8 +56,8 @@ struct MethodRow {
   MeanSe final_velocity, falls, steps_to_target, wall_minutes, eval_velocity, eval_straight, eval_drifts;
   int runs = 0;
   int reached = 0;  // runs that reached the velocity target
-  int earlier_policies =
-      0;  // runs that deliver a policy of an earlier step than their last (eval.select_policy)
+  // Runs that deliver a policy of an earlier step than their last (eval.select_policy).
+  int earlier_policies = 0;
 };
 
 // One metric of one method against environment steps; at each step, the runs logged there.
