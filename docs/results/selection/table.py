@@ -3,7 +3,8 @@
 the protocol's runs (protocol/runs) with the delivered policy against the last step's (and the delivered
 policy with path pursuit, pursuit/<run>.json), and both rules'
 CrossQ runs of seeds 0-4 and 8-23 reselected (seeds24/<rule>/aprl_s<k>: summary.json of the ending with the
-choice, summary_last_step.json of the original ending). Run: /usr/bin/python3 docs/results/selection/table.py"""
+choice, summary_last_step.json of the original ending), the level rule against non_adaptive on those seeds
+(na24/runs). Run: /usr/bin/python3 docs/results/selection/table.py"""
 import json
 import pathlib
 import sys
@@ -85,7 +86,27 @@ def seeds_table():
               f"{sum(v < STANDING for v in delivered)} | {len(earlier)} ({changes}) | {len(walked)} |")
 
 
+def against_non_adaptive_table():
+    """aprl (the level rule, delivered) against non_adaptive (delivered) on the 21 seeds: non_adaptive's
+    seeds 0-4 are the protocol's runs, 8-23 those of na24/runs."""
+    seeds = [0, 1, 2, 3, 4] + list(range(8, 24))
+    na = [HERE / ("protocol/runs" if s < 5 else "na24/runs") / f"non_adaptive_s{s}" / "summary.json" for s in seeds]
+    arms = [("aprl (level_shift 1.5)", [HERE / "seeds24/level" / f"aprl_s{s}" / "summary.json" for s in seeds]),
+            ("non_adaptive", na)]
+    print(f"\n{len(seeds)} seeds (0-4, 8-23), CrossQ, 40 000 steps, delivered policies:\n")
+    print("| method | eval velocity (m/s) | stand (< 0.3 m/s) | earlier policies | falls | per seed (velocity) |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    for name, paths in arms:
+        v = [eval_velocity(p) for p in paths]
+        falls = [json.load(open(p))["falls"] for p in paths]
+        earlier = sum(policy_step(p)[0] < policy_step(p)[1] for p in paths)
+        print(f"| {name} | {mean_se(v)} | {sum(x < STANDING for x in v)} | {earlier} | {mean_se(falls, 1)} | "
+              + ", ".join(f"{x:.3f}" for x in v) + " |")
+
+
 if __name__ == "__main__":
     protocol_table()
     finetune_table()
     seeds_table()
+    if (HERE / "na24/runs").exists():
+        against_non_adaptive_table()
