@@ -16,25 +16,20 @@ from run_stats import STANDING, finetune, mean_se  # noqa: E402
 # where each method's original ending (the last step's policy) is banked
 LAST_STEP = {"aprl": "level_default/runs", "non_adaptive": "fit_grid/runs", "no_reg": "grid/runs",
              "restricted": "grid/runs"}
+SEEDS = [0, 1, 2, 3, 4] + list(range(8, 24))  # the fitted seeds of both rules (5-7 were the screens')
 
 
-def eval_velocity(summary_path):
-    return json.load(open(summary_path))["eval"]["forward_velocity_mps"]["mean"]
+def load(path):
+    return json.load(open(path))
 
 
-def eval_mean(summary_path, key):
-    return json.load(open(summary_path))["eval"][key]["mean"]
+def velocity(summary):
+    return summary["eval"]["forward_velocity_mps"]["mean"]
 
 
-def policy_step(summary_path):
-    s = json.load(open(summary_path))
-    return s["selection"]["policy_step"], s["steps"]
-
-
-def pursuit(run):
-    """The delivered policy with path pursuit (pursuit/<run>.json of `aprl eval --set task.path_lookahead=2`)."""
-    e = json.load(open(HERE / "pursuit" / f"{run.name}.json"))
-    return e["forward_velocity_mps"]["mean"], e["drifts"]["mean"]
+def earlier(summary):
+    """Whether the run delivers a policy of an earlier step than its last."""
+    return summary["selection"]["policy_step"] < summary["steps"]
 
 
 def protocol_table():
@@ -42,17 +37,18 @@ def protocol_table():
           "put-backs / 20 s (delivered) | with path pursuit: velocity, put-backs | falls |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for method in ["aprl", "non_adaptive", "no_reg", "restricted"]:
-        runs = [HERE / "protocol/runs" / f"{method}_s{s}" for s in range(5)]
-        last = [eval_velocity(HERE.parent / LAST_STEP[method] / r.name / "summary.json") for r in runs]
-        delivered = [eval_velocity(r / "summary.json") for r in runs]
-        earlier = [r.name[-1] for r in runs if policy_step(r / "summary.json")[0] < policy_step(r / "summary.json")[1]]
-        drifts = [eval_mean(r / "summary.json", "drifts") for r in runs]
-        falls = [json.load(open(r / "summary.json"))["falls"] for r in runs]
-        followed = [pursuit(r) for r in runs]
-        print(f"| {method} | {mean_se(last)} | {mean_se(delivered)} | {len(earlier)} of 5"
-              f"{' (seed ' + ', '.join(earlier) + ')' if earlier else ''} | {mean_se(drifts, 1)} | "
-              f"{mean_se([v for v, _ in followed])}, {sum(d for _, d in followed) / len(followed):.1f} | "
-              f"{mean_se(falls, 1)} |")
+        names = [f"{method}_s{s}" for s in range(5)]
+        runs = [load(HERE / "protocol/runs" / n / "summary.json") for n in names]
+        last = [velocity(load(HERE.parent / LAST_STEP[method] / n / "summary.json")) for n in names]
+        # the delivered policy with path pursuit: `aprl eval --set task.path_lookahead=2` into pursuit/
+        followed = [load(HERE / "pursuit" / f"{n}.json") for n in names]
+        seeds = [n[-1] for n, s in zip(names, runs) if earlier(s)]
+        print(f"| {method} | {mean_se(last)} | {mean_se([velocity(s) for s in runs])} | {len(seeds)} of 5"
+              f"{' (seed ' + ', '.join(seeds) + ')' if seeds else ''} | "
+              f"{mean_se([s['eval']['drifts']['mean'] for s in runs], 1)} | "
+              f"{mean_se([e['forward_velocity_mps']['mean'] for e in followed])}, "
+              f"{sum(e['drifts']['mean'] for e in followed) / len(followed):.1f} | "
+              f"{mean_se([s['falls'] for s in runs], 1)} |")
 
 
 def finetune_table():
@@ -70,43 +66,40 @@ def finetune_table():
 
 
 def seeds_table():
-    seeds = [0, 1, 2, 3, 4] + list(range(8, 24))
-    print(f"\n{len(seeds)} seeds (0-4, 8-23), CrossQ, 40 000 steps:\n")
+    print(f"\n{len(SEEDS)} seeds (0-4, 8-23), CrossQ, 40 000 steps:\n")
     print("| rule | eval, last step's policy (m/s) | stand (< 0.3 m/s) | eval, delivered (m/s) | stand | "
           "earlier policies | of which the last step's walked |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for rule, name in [("delta", "Δ_M alone"), ("level", "level_shift 1.5")]:
-        runs = [HERE / "seeds24" / rule / f"aprl_s{s}" for s in seeds]
-        last = [eval_velocity(r / "summary_last_step.json") for r in runs]
-        delivered = [eval_velocity(r / "summary.json") for r in runs]
-        earlier = [k for k, r in enumerate(runs) if policy_step(r / "summary.json")[0] < 40000]
-        walked = [k for k in earlier if last[k] >= STANDING]
-        changes = ", ".join(f"s{seeds[k]} {last[k]:.3f} → {delivered[k]:.3f}" for k in earlier)
+        runs = [HERE / "seeds24" / rule / f"aprl_s{s}" for s in SEEDS]
+        last = [velocity(load(r / "summary_last_step.json")) for r in runs]
+        summaries = [load(r / "summary.json") for r in runs]
+        delivered = [velocity(s) for s in summaries]
+        picked = [k for k, s in enumerate(summaries) if earlier(s)]
+        walked = [k for k in picked if last[k] >= STANDING]
+        changes = ", ".join(f"s{SEEDS[k]} {last[k]:.3f} → {delivered[k]:.3f}" for k in picked)
         print(f"| {name} | {mean_se(last)} | {sum(v < STANDING for v in last)} | {mean_se(delivered)} | "
-              f"{sum(v < STANDING for v in delivered)} | {len(earlier)} ({changes}) | {len(walked)} |")
+              f"{sum(v < STANDING for v in delivered)} | {len(picked)} ({changes}) | {len(walked)} |")
 
 
 def against_non_adaptive_table():
     """aprl (the level rule, delivered) against non_adaptive (delivered) on the 21 seeds: non_adaptive's
     seeds 0-4 are the protocol's runs, 8-23 those of na24/runs."""
-    seeds = [0, 1, 2, 3, 4] + list(range(8, 24))
-    na = [HERE / ("protocol/runs" if s < 5 else "na24/runs") / f"non_adaptive_s{s}" / "summary.json" for s in seeds]
-    arms = [("aprl (level_shift 1.5)", [HERE / "seeds24/level" / f"aprl_s{s}" / "summary.json" for s in seeds]),
-            ("non_adaptive", na)]
-    print(f"\n{len(seeds)} seeds (0-4, 8-23), CrossQ, 40 000 steps, delivered policies:\n")
+    arms = [("aprl (level_shift 1.5)", [HERE / "seeds24/level" / f"aprl_s{s}" for s in SEEDS]),
+            ("non_adaptive", [HERE / ("protocol/runs" if s < 5 else "na24/runs") / f"non_adaptive_s{s}"
+                              for s in SEEDS])]
+    print(f"\n{len(SEEDS)} seeds (0-4, 8-23), CrossQ, 40 000 steps, delivered policies:\n")
     print("| method | eval velocity (m/s) | stand (< 0.3 m/s) | earlier policies | falls | per seed (velocity) |")
     print("| --- | --- | --- | --- | --- | --- |")
-    for name, paths in arms:
-        v = [eval_velocity(p) for p in paths]
-        falls = [json.load(open(p))["falls"] for p in paths]
-        earlier = sum(policy_step(p)[0] < policy_step(p)[1] for p in paths)
-        print(f"| {name} | {mean_se(v)} | {sum(x < STANDING for x in v)} | {earlier} | {mean_se(falls, 1)} | "
-              + ", ".join(f"{x:.3f}" for x in v) + " |")
+    for name, runs in arms:
+        summaries = [load(r / "summary.json") for r in runs]
+        v = [velocity(s) for s in summaries]
+        print(f"| {name} | {mean_se(v)} | {sum(x < STANDING for x in v)} | {sum(map(earlier, summaries))} | "
+              f"{mean_se([s['falls'] for s in summaries], 1)} | " + ", ".join(f"{x:.3f}" for x in v) + " |")
 
 
 if __name__ == "__main__":
     protocol_table()
     finetune_table()
     seeds_table()
-    if (HERE / "na24/runs").exists():
-        against_non_adaptive_table()
+    against_non_adaptive_table()
